@@ -1,0 +1,198 @@
+r"""What every problem of the paper has in common.
+
+A *problem* is data (launch and fluid parameters) plus its resolvent equation,
+written once on top of :mod:`drag_series.taylor`.  This module holds the parts
+that do not depend on the particular equation:
+
+* :class:`Problem` turns the resolvent equation into coefficients in any of the
+  three number kinds (float64 batch, mpmath at ``dps`` digits, sympy), and
+  exposes the original equations of motion for the reference solvers;
+* :class:`PartialSum` evaluates the paper's truncated series (the resolvent,
+  its derivatives, the velocity as a ratio of series, and the position by
+  quadrature of that velocity);
+* :func:`integrate_from_zero`, composite Gauss-Legendre quadrature used for the
+  position.
+"""
+from __future__ import annotations
+
+import copy
+
+import mpmath
+import numpy as np
+
+from . import _validate as check
+from . import taylor
+
+__all__ = ["Problem", "PartialSum", "integrate_from_zero"]
+
+_GL_NODES, _GL_WEIGHTS = np.polynomial.legendre.leggauss(16)
+
+
+def integrate_from_zero(f, t, panels: int = 64):
+    r"""Composite 16-point Gauss-Legendre quadrature of :math:`\int_0^t f`.
+
+    ``f`` maps a 1-D array of times of length K to an array of shape
+    ``batch + (K,)``; the result has shape ``batch + shape(t)``.  The interval
+    from 0 to every requested time is cut at all requested times and into at
+    least ``panels`` pieces, so smooth integrands are integrated to rounding
+    error.
+    """
+    t = np.asarray(t, dtype=float)
+    flat = t.ravel()
+    grid = np.unique(np.concatenate([[0.0], flat]))
+    span = grid[-1] - grid[0]
+    if span > 0:
+        fine = np.linspace(grid[0], grid[-1], panels + 1)
+        grid = np.unique(np.concatenate([grid, fine]))
+    a, b = grid[:-1], grid[1:]
+    half = 0.5 * (b - a)
+    nodes = (0.5 * (a + b))[:, None] + half[:, None] * _GL_NODES[None, :]
+    values = np.asarray(f(nodes.ravel()))
+    batch = values.shape[:-1]
+    values = values.reshape(batch + nodes.shape)
+    pieces = np.sum(values * (half[:, None] * _GL_WEIGHTS[None, :]), axis=-1)
+    cumulative = np.concatenate([np.zeros(batch + (1,)), np.cumsum(pieces, axis=-1)], axis=-1)
+    index_zero = np.searchsorted(grid, 0.0)
+    cumulative = cumulative - cumulative[..., index_zero:index_zero + 1]
+    idx = np.searchsorted(grid, flat)
+    return cumulative[..., idx].reshape(batch + t.shape)
+
+
+class Problem:
+    """Base class: a launch, a drag law and its resolvent equation.
+
+    Subclasses define
+
+    * ``_parameter_names``: names of the numeric parameters, in order;
+    * ``_resolvent(**values)``: the resolvent series built from parameter values
+      of one number kind (the equation, in the paper's notation);
+    * ``_symbolic_values()``: sympy values of the parameters for
+      :meth:`symbolic_coefficients`, and ``_simplify(expr)``;
+    * ``equations_of_motion(t, state, lib)``: the ORIGINAL equations of motion
+      for the state ``(x, y, vx, vy)``, used by :mod:`drag_series.reference`;
+    * ``initial_state()`` and ``_partial_sum_class``.
+    """
+
+    _parameter_names: tuple = ()
+    _partial_sum_class = None
+
+    # -- parameters --------------------------------------------------------------
+    def _values(self) -> dict:
+        return {name: getattr(self, name) for name in self._parameter_names}
+
+    @property
+    def batch_shape(self) -> tuple:
+        """``()`` for a single launch, ``(M,)`` for a batch of M launches."""
+        return np.broadcast_shapes(*(np.shape(v) for v in self._values().values()))
+
+    def _element(self, i):
+        """The parameters of launch ``i`` of a batch (or the only launch)."""
+        out = {}
+        for name, value in self._values().items():
+            value = np.broadcast_to(value, self.batch_shape)
+            out[name] = float(value[i] if i is not None else value)
+        return out
+
+    def launch(self, i):
+        """The single launch ``i`` of a batch, as a problem of the same class."""
+        out = copy.copy(self)
+        for name, value in self._element(i).items():
+            setattr(out, name, np.asarray(value))
+        return out
+
+    def launches(self):
+        """The launches of the batch, one problem each (one for a single launch)."""
+        if self.batch_shape == ():
+            return [self]
+        return [self.launch(i) for i in range(self.batch_shape[0])]
+
+    # -- coefficients --------------------------------------------------------------
+    def coefficients(self, order: int, dps: int | None = None):
+        """Coefficients ``0..order`` of the resolvent series.
+
+        With ``dps=None``: a float64 array of shape ``batch + (order+1,)``,
+        computed for the whole batch at once.  With ``dps=d``: mpmath numbers
+        computed at ``d`` decimal digits (a list, or for a batch an object array
+        of shape ``(M, order+1)``).
+        """
+        order = check.order(order)
+        dps = check.dps(dps)
+        if dps is None:
+            values = {k: np.broadcast_to(v, self.batch_shape).astype(float)
+                      for k, v in self._values().items()}
+            coeffs = self._resolvent(**values).coefficients(order)
+            stacked = np.stack([np.broadcast_to(np.asarray(c, float), self.batch_shape)
+                                for c in coeffs])
+            return np.moveaxis(stacked, 0, -1)
+        if self.batch_shape == ():
+            return self._mp_coefficients(self._element(None), order, dps)
+        rows = [self._mp_coefficients(self._element(i), order, dps)
+                for i in range(self.batch_shape[0])]
+        out = np.empty((len(rows), order + 1), dtype=object)
+        for i, row in enumerate(rows):
+            out[i, :] = row
+        return out
+
+    def _mp_coefficients(self, values, order, dps):
+        with mpmath.workdps(dps):
+            mp_values = {k: mpmath.mpf(v) for k, v in values.items()}
+            coeffs = self._resolvent(**mp_values).coefficients(order)
+            return [+c for c in coeffs]
+
+    def symbolic_coefficients(self, order: int) -> list:
+        """Coefficients ``0..order`` as simplified sympy expressions in the
+        symbols of :attr:`symbols`."""
+        order = check.order(order)
+        coeffs = self._resolvent(**self._symbolic_values()).coefficients(order)
+        return [self._simplify(c) for c in coeffs]
+
+    def series(self, order: int) -> "PartialSum":
+        """The paper's partial sum of the resolvent, truncated after ``t**order``."""
+        order = check.order(order)
+        return self._partial_sum_class(self, order, self.coefficients(order))
+
+
+class PartialSum:
+    """A truncated resolvent series and the quantities built from it.
+
+    ``coefficients`` has shape ``batch + (order+1,)``.  All evaluations accept
+    a scalar or an array ``t`` and return shape ``batch + shape(t)``.
+    """
+
+    def __init__(self, problem: Problem, order: int, coefficients):
+        self.problem = problem
+        self.order = order
+        self.coefficients = np.asarray(coefficients, dtype=float)
+
+    def resolvent(self, t, m: int = 0):
+        """The ``m``-th time derivative of the truncated resolvent at ``t``."""
+        t = check.times("t", t)
+        coeffs = list(np.moveaxis(self.coefficients, -1, 0))
+        if m == 0:
+            return taylor.horner(coeffs, t)
+        return taylor.horner_derivative(coeffs, t, m)
+
+    def relative_velocity(self, t):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def velocity(self, t):
+        """Absolute velocity ``(vx, vy) = u + V`` at ``t``."""
+        ux, uy = self.relative_velocity(t)
+        Vx, Vy = self.problem.fluid_velocity
+        return ux + _expand(Vx, ux), uy + _expand(Vy, uy)
+
+    def position(self, t):
+        """Position ``(x, y)`` at ``t``, starting from the launch point, by
+        Gauss-Legendre quadrature of :meth:`velocity` (the ratio of partial
+        sums has no elementary antiderivative)."""
+        t = check.times("t", t)
+        x0, y0 = self.problem.initial_state()[:2]
+        x = integrate_from_zero(lambda s: self.velocity(s)[0], t)
+        y = integrate_from_zero(lambda s: self.velocity(s)[1], t)
+        return x + _expand(x0, x), y + _expand(y0, y)
+
+
+def _expand(value, like):
+    """Broadcast a batch-shaped value against ``batch + shape(t)``."""
+    value = np.asarray(value, dtype=float)
+    return value.reshape(value.shape + (1,) * (np.ndim(like) - value.ndim))

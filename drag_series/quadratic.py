@@ -1,0 +1,195 @@
+r"""Projectile motion with quadratic drag (section "Projectile motion with
+quadratic resistance" of Ray & Fröhlich 2015).
+
+Equations of motion (``eq:basicproblemodevec``), with :math:`\mathbf u = \mathbf v - \mathbf V`
+the velocity relative to a uniform fluid velocity :math:`\mathbf V`:
+
+.. math::
+    \dot u_x + \alpha u_x \sqrt{u_x^2+u_y^2} = 0, \qquad
+    \dot u_y + \alpha u_y \sqrt{u_x^2+u_y^2} = -g .
+
+The reduction principle gives :math:`u_x = u_{x,0}/\phi`,
+:math:`u_y = (u_{y,0} - g\Phi)/\phi` (``eq:basicproblemxcompform``,
+``eq:basicproblemycompform``) with the resolvent :math:`\Phi`, :math:`\phi=\dot\Phi`,
+solving (``eq:basicproblemreducephi``)
+
+.. math::
+    \ddot\Phi = \alpha\sqrt{u_{x,0}^2 + (u_{y,0} - g\Phi)^2},\qquad
+    \Phi(0) = 0,\ \dot\Phi(0) = 1 .
+
+Its Taylor coefficients (``eq:basicproblempowerseriesphi``, ``eq:Phiterms``) are
+computed by the power-series engine from that equation as written.
+"""
+from __future__ import annotations
+
+import numpy as np
+import sympy
+
+from . import _validate as check
+from .problem import PartialSum, Problem, _expand
+from .taylor import Series, integral, sqrt, elementary
+
+__all__ = ["QuadraticDrag", "QuadraticPartialSum", "SYMBOLS"]
+
+#: sympy symbols used by :meth:`QuadraticDrag.symbolic_coefficients`
+SYMBOLS = {
+    "alpha": sympy.Symbol("alpha", positive=True),
+    "g": sympy.Symbol("g", positive=True),
+    "u0": sympy.Symbol("u0", positive=True),
+    "theta0": sympy.Symbol("theta0", real=True),
+}
+
+
+def resolvent_phi(ux0, uy0, alpha, g, u0=None) -> Series:
+    r"""The resolvent :math:`\Phi` as a lazy series (``eq:basicproblemreducephi``).
+
+    ``Phi = int( 1 + int( alpha*sqrt(ux0**2 + (uy0 - g*Phi)**2) ) )``, i.e.
+    :math:`\ddot\Phi = \alpha\sqrt{u_{x,0}^2 + (u_{y,0}-g\Phi)^2}`,
+    :math:`\Phi(0)=0`, :math:`\dot\Phi(0)=1`.  Works for any number kind;
+    ``u0`` optionally gives :math:`\sqrt{u_{x,0}^2+u_{y,0}^2}` in closed form.
+    """
+    zero = 0 * ux0
+    if u0 is None:
+        u0 = elementary("sqrt", ux0 ** 2 + uy0 ** 2)
+    return Series.recursive(lambda Phi: integral(integral(
+        alpha * sqrt(ux0 ** 2 + (uy0 - g * Phi) ** 2, s0=u0), zero + 1), zero))
+
+
+class QuadraticDrag(Problem):
+    r"""A launch under quadratic drag in a uniform fluid.
+
+    Parameters
+    ----------
+    ux0, uy0 : float or array of shape (M,)
+        Initial velocity relative to the fluid, :math:`\mathbf u_0 = \mathbf v_0 - \mathbf V`
+        (``eq:basicproblemivxcomp``, ``eq:basicproblemivycomp``).  The paper
+        requires ``ux0 > 0`` (``eq:initcond_ux``).
+    alpha : float
+        Drag constant :math:`\alpha = \tfrac12 C_d \varrho A / m_p >= 0`.
+    g : float
+        Gravity, ``g > 0``.
+    fluid_velocity : (float, float)
+        The uniform fluid velocity :math:`\mathbf V = (V_x, V_y)`.
+
+    Units are arbitrary but consistent; with ``alpha = g = 1`` (the paper's
+    choice) velocities are in units of the terminal velocity
+    :math:`v_\infty = \sqrt{g/\alpha}` and times in :math:`v_\infty/g`.
+
+    Examples
+    --------
+    >>> p = QuadraticDrag.from_launch(1.0, 60.0)
+    >>> s = p.series(7)
+    >>> vx, vy = s.velocity(0.5)
+    """
+
+    _parameter_names = ("ux0", "uy0", "alpha", "g")
+
+    def __init__(self, ux0, uy0, alpha=1.0, g=1.0, fluid_velocity=(0.0, 0.0)):
+        ux0 = check.real_array("ux0", ux0)
+        uy0 = check.real_array("uy0", uy0)
+        if not np.all(ux0 > 0):
+            raise ValueError(
+                f"ux0 must be > 0 (the paper's condition eq:initcond_ux; ux0 = 0 is "
+                f"purely vertical motion), got {ux0!r}")
+        self.ux0, self.uy0 = check.broadcast(ux0=ux0, uy0=uy0)
+        self.alpha = check.nonnegative("alpha", alpha, scalar=True)
+        self.g = check.positive("g", g, scalar=True)
+        if np.shape(fluid_velocity) != (2,):
+            raise ValueError(f"fluid_velocity must be a pair (Vx, Vy), got {fluid_velocity!r}")
+        self.fluid_velocity = tuple(check.real_scalar(n, v) for n, v in
+                                    zip(("fluid_velocity[0]", "fluid_velocity[1]"), fluid_velocity))
+
+    @classmethod
+    def from_launch(cls, v0, angle_deg, alpha=1.0, g=1.0, fluid_velocity=(0.0, 0.0)):
+        r"""A launch at absolute speed ``v0`` and angle ``angle_deg`` (degrees above
+        the horizontal); ``u0 = v0 - V`` follows (``eq:defRelVel``)."""
+        v0 = check.nonnegative("v0", v0)
+        angle = check.real_array("angle_deg", angle_deg)
+        if not np.all((angle > -90) & (angle < 90)):
+            raise ValueError(f"angle_deg must lie in (-90, 90), got {angle_deg!r}")
+        rad = np.deg2rad(angle)
+        Vx, Vy = fluid_velocity
+        return cls(v0 * np.cos(rad) - Vx, v0 * np.sin(rad) - Vy, alpha=alpha, g=g,
+                   fluid_velocity=fluid_velocity)
+
+    # -- derived launch quantities --------------------------------------------------
+    @property
+    def u0(self):
+        r""":math:`u_0 = \|\mathbf u_0\|`."""
+        return np.hypot(self.ux0, self.uy0)
+
+    @property
+    def theta0(self):
+        r""":math:`\theta_0 = \arctan(u_{y,0}/u_{x,0})` in radians."""
+        return np.arctan2(self.uy0, self.ux0)
+
+    # -- the resolvent equation --------------------------------------------------------
+    def _resolvent(self, ux0, uy0, alpha, g, u0=None):
+        return resolvent_phi(ux0, uy0, alpha, g, u0)
+
+    symbols = SYMBOLS
+
+    def _symbolic_values(self):
+        a, g, u0, th = (SYMBOLS[k] for k in ("alpha", "g", "u0", "theta0"))
+        return dict(ux0=u0 * sympy.cos(th), uy0=u0 * sympy.sin(th), alpha=a, g=g, u0=u0)
+
+    @staticmethod
+    def _simplify(expr):
+        return sympy.factor(sympy.trigsimp(sympy.simplify(expr)))
+
+    # -- the original equations of motion --------------------------------------------
+    def initial_state(self):
+        """``(x0, y0, vx0, vy0)``: launch from the origin with ``v0 = u0 + V``."""
+        Vx, Vy = self.fluid_velocity
+        zero = np.zeros(self.batch_shape)
+        return zero, zero, self.ux0 + Vx, self.uy0 + Vy
+
+    def equations_of_motion(self, t, state, lib=np):
+        r"""Right-hand side of the original system (``eq:basicproblemodevec``)
+        for ``state = (x, y, vx, vy)``: :math:`\dot{\mathbf x} = \mathbf v`,
+        :math:`\dot{\mathbf v} = -\alpha\|\mathbf v-\mathbf V\|(\mathbf v-\mathbf V) + \mathbf g`.
+        ``lib`` is ``numpy`` or ``mpmath`` (for its ``sqrt``)."""
+        x, y, vx, vy = state
+        Vx, Vy = self.fluid_velocity
+        ux, uy = vx - Vx, vy - Vy
+        speed = lib.sqrt(ux * ux + uy * uy)
+        return [vx, vy, -self.alpha * speed * ux, -self.alpha * speed * uy - self.g]
+
+    def resolvent_from_state(self, vx, vy):
+        r"""``(Phi, phi)`` recovered from a solution of the ORIGINAL equations:
+        :math:`\phi = u_{x,0}/u_x` (``eq:basicproblemxcompform``) and
+        :math:`\Phi = (u_{y,0} - u_y\phi)/g` (``eq:basicproblemycompform``).
+        Used to compare the series of Phi with an independent solution
+        (Figure 3 of the paper)."""
+        Vx, Vy = self.fluid_velocity
+        ux, uy = np.asarray(vx) - Vx, np.asarray(vy) - Vy
+        phi = _expand(self.ux0, ux) / ux
+        Phi = (_expand(self.uy0, uy) - uy * phi) / self.g
+        return Phi, phi
+
+    _partial_sum_class = None  # set below
+
+
+class QuadraticPartialSum(PartialSum):
+    r"""The paper's solution truncated after :math:`t^n` in :math:`\Phi`:
+    :math:`u_x = u_{x,0}/\phi_n`, :math:`u_y = (u_{y,0} - g\Phi_n)/\phi_n`
+    (``eq:u_x-terms``, ``eq:u_y-terms``)."""
+
+    def Phi(self, t):
+        r"""The partial sum :math:`\Phi_n(t)` (``eq:Phiterms``)."""
+        return self.resolvent(t)
+
+    def phi(self, t):
+        r""":math:`\phi_n = d\Phi_n/dt`."""
+        return self.resolvent(t, 1)
+
+    def relative_velocity(self, t):
+        r"""``(ux, uy)``: the velocity relative to the fluid, a ratio of series."""
+        p = self.problem
+        Phi, phi = self.Phi(t), self.phi(t)
+        ux = _expand(p.ux0, phi) / phi
+        uy = (_expand(p.uy0, phi) - p.g * Phi) / phi
+        return ux, uy
+
+
+QuadraticDrag._partial_sum_class = QuadraticPartialSum

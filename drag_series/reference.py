@@ -1,0 +1,134 @@
+r"""Independent numerical solutions of the ORIGINAL equations of motion.
+
+Every check of the series in this project is made against these solvers, which
+integrate the state :math:`(x, y, v_x, v_y)` of the problem's own equations of
+motion (``problem.equations_of_motion``), never the resolvent equation the
+series was derived from.
+
+Methods
+-------
+``"DOP853"``
+    scipy's 8th-order Dormand-Prince pair, ``rtol=1e-12`` by default.
+``"RK4"``
+    the classical fixed-step fourth-order Runge-Kutta method the paper used
+    for its figures (step ``dt``, default ``1e-3``).
+``"mpmath"``
+    mpmath's ``odefun`` (a Taylor-series integrator) at ``dps`` digits.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import mpmath
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from . import _validate as check
+
+__all__ = ["solve", "Solution", "METHODS"]
+
+METHODS = ("DOP853", "RK4", "mpmath")
+
+
+@dataclass
+class Solution:
+    """A reference solution sampled at ``t``.
+
+    ``x, y, vx, vy`` have shape ``batch + shape(t)``.  For ``method="mpmath"``
+    ``mp`` holds the same four components as mpmath numbers (object arrays).
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    vx: np.ndarray
+    vy: np.ndarray
+    method: str
+    mp: dict | None = field(default=None, repr=False)
+
+
+def _rk4(f, y0, t, dt):
+    out = np.empty((len(t), len(y0)))
+    y = np.array(y0, dtype=float)
+    tc = 0.0
+    for i, target in enumerate(t):
+        span = target - tc
+        n = int(np.ceil(span / dt - 1e-9)) if span > 0 else 0
+        if n:
+            h = span / n
+            for _ in range(n):
+                k1 = f(tc, y)
+                k2 = f(tc + h / 2, y + h / 2 * k1)
+                k3 = f(tc + h / 2, y + h / 2 * k2)
+                k4 = f(tc + h, y + h * k3)
+                y = y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+                tc += h
+        tc = target
+        out[i] = y
+    return out
+
+
+def _one(problem, t, method, rtol, atol, dt, dps):
+    x0 = [float(np.asarray(c)) for c in problem.initial_state()]
+    tmax = float(t.max()) if t.size else 0.0
+    if method == "DOP853":
+        def f(_, s):
+            return problem.equations_of_motion(_, s, np)
+        if tmax == 0:
+            return np.tile(x0, (len(t), 1)), None
+        sol = solve_ivp(f, (0.0, tmax), x0, method="DOP853", t_eval=t,
+                        rtol=rtol, atol=atol)
+        if not sol.success:  # pragma: no cover - reported, not hidden
+            raise RuntimeError(f"DOP853 failed: {sol.message}")
+        return sol.y.T, None
+    if method == "RK4":
+        def f(_, s):
+            return np.array(problem.equations_of_motion(_, s, np))
+        return _rk4(f, x0, t, dt), None
+    # mpmath odefun
+    with mpmath.workdps(dps):
+        def f(tt, s):
+            return problem.equations_of_motion(tt, s, mpmath)
+        sol = mpmath.odefun(f, 0, [mpmath.mpf(c) for c in x0])
+        values = [sol(mpmath.mpf(float(tt))) for tt in t]
+        mp = np.array([[+v for v in row] for row in values], dtype=object)
+    return np.array(mp, dtype=float), mp
+
+
+def solve(problem, t, method: str = "DOP853", rtol: float = 1e-12,
+          atol: float = 1e-14, dt: float = 1e-3, dps: int = 30) -> Solution:
+    """Integrate the original equations of motion of ``problem`` from ``t = 0``.
+
+    Parameters
+    ----------
+    problem : a problem object (QuadraticDrag, PowerLinearDrag, ShearFlow, ...)
+        Anything with ``initial_state()``, ``equations_of_motion(t, state, lib)``
+        and ``launches()``.  A batch is integrated launch by launch.
+    t : array_like
+        Output times, non-decreasing and ``>= 0``.
+    method : ``"DOP853"``, ``"RK4"`` or ``"mpmath"``
+    rtol, atol : tolerances for DOP853.
+    dt : step of the fixed-step RK4 method.
+    dps : decimal digits for ``"mpmath"``.
+    """
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    t_in = check.times("t", t)
+    t_flat = t_in.ravel()
+    if t_flat.size and (np.any(t_flat < 0) or np.any(np.diff(t_flat) < 0)):
+        raise ValueError("t must be non-decreasing and >= 0")
+    if not (rtol > 0):
+        raise ValueError(f"rtol must be > 0, got {rtol!r}")
+    if not (dt > 0):
+        raise ValueError(f"dt must be > 0, got {dt!r}")
+    dps = check.dps(dps)
+    results = [_one(p, t_flat, method, rtol, atol, dt, dps) for p in problem.launches()]
+    states = np.stack([r[0] for r in results])  # (M, K, 4)
+    batch = problem.batch_shape
+    comps = [states[..., j].reshape(batch + t_in.shape) for j in range(4)]
+    mp = None
+    if method == "mpmath":
+        arr = np.stack([r[1] for r in results])
+        mp = {name: arr[..., j].reshape(batch + t_in.shape)
+              for j, name in enumerate(("x", "y", "vx", "vy"))}
+    return Solution(t_in, *comps, method=method, mp=mp)
