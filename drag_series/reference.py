@@ -25,7 +25,7 @@ from scipy.integrate import solve_ivp
 
 from . import _validate as check
 
-__all__ = ["solve", "Solution", "METHODS"]
+__all__ = ["solve", "Solution", "METHODS", "flight_events", "FlightEvents"]
 
 METHODS = ("DOP853", "RK4", "mpmath")
 
@@ -132,3 +132,51 @@ def solve(problem, t, method: str = "DOP853", rtol: float = 1e-12,
         mp = {name: arr[..., j].reshape(batch + t_in.shape)
               for j, name in enumerate(("x", "y", "vx", "vy"))}
     return Solution(t_in, *comps, method=method, mp=mp)
+
+
+@dataclass
+class FlightEvents:
+    """Apex and landing of a reference solution (arrays of batch shape)."""
+
+    apex_time: np.ndarray
+    apex_height: np.ndarray
+    time: np.ndarray
+    range: np.ndarray
+
+
+def flight_events(problem, t_max: float = 100.0, rtol: float = 1e-12,
+                  atol: float = 1e-14) -> FlightEvents:
+    """Apex (``vy = 0``) and landing (``y = 0`` on the way down) found by
+    DOP853 event location on the original equations of motion.
+
+    A launch with ``vy0 <= 0`` has its apex at ``t = 0``.  Raises
+    ``ValueError`` if the projectile has not landed by ``t_max``.
+    """
+    if not (t_max > 0):
+        raise ValueError(f"t_max must be > 0, got {t_max!r}")
+    out = []
+    for p in problem.launches():
+        x0 = [float(np.asarray(c)) for c in p.initial_state()]
+
+        def f(t, s, p=p):
+            return p.equations_of_motion(t, s, np)
+
+        def apex(t, s):
+            return s[3]
+
+        def land(t, s):
+            return s[1] - x0[1]
+
+        apex.direction = -1
+        land.terminal, land.direction = True, -1
+        sol = solve_ivp(f, (0.0, t_max), x0, method="DOP853", rtol=rtol, atol=atol,
+                        events=(apex, land))
+        if not sol.t_events[1].size:
+            raise ValueError(f"the projectile does not land before t_max = {t_max}")
+        if x0[3] > 0 and sol.t_events[0].size:
+            ta, ya = sol.t_events[0][0], sol.y_events[0][0][1]
+        else:
+            ta, ya = 0.0, x0[1]
+        out.append((ta, ya, sol.t_events[1][0], sol.y_events[1][0][0]))
+    arr = np.array(out).reshape(problem.batch_shape + (4,))
+    return FlightEvents(*(arr[..., j] for j in range(4)))

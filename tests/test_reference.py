@@ -46,3 +46,16 @@ def test_batch_shapes_and_bad_input():
         ds.reference.solve(p, [1.0, 0.5])
     with pytest.raises(ValueError, match="t must be finite"):
         ds.reference.solve(p, [np.inf])
+
+
+def test_flight_events_vacuum_closed_form():
+    """alpha = 0: apex at uy0/g, height uy0^2/(2g), landing at 2 uy0/g."""
+    p = ds.QuadraticDrag(np.array([0.5, 1.5]), np.array([2.0, 1.0]), alpha=0.0, g=9.81)
+    f = ds.reference.flight_events(p)
+    uy0 = np.array([2.0, 1.0])
+    np.testing.assert_allclose(f.apex_time, uy0 / 9.81, rtol=1e-12)
+    np.testing.assert_allclose(f.apex_height, uy0 ** 2 / (2 * 9.81), rtol=1e-12)
+    np.testing.assert_allclose(f.time, 2 * uy0 / 9.81, rtol=1e-12)
+    np.testing.assert_allclose(f.range, np.array([0.5, 1.5]) * 2 * uy0 / 9.81, rtol=1e-12)
+    with pytest.raises(ValueError, match="does not land"):
+        ds.reference.flight_events(ds.QuadraticDrag(1.0, 1.0), t_max=0.1)
