@@ -1,0 +1,83 @@
+# Jupyter Book 1 configuration (https://jupyterbook.org/en/stable/customize/config.html).
+# Build:  jupyter-book build --all .        (CI adds -W: warnings are errors)
+
+title: "drag-series: Ray & Fröhlich (2015), reproduced"
+author: The drag-series developers
+copyright: "2026"
+logo: ""
+
+# Build only the pages listed in _toc.yml, and never look into these.
+only_build_toc_files: true
+exclude_patterns:
+  - _build
+  - "**.ipynb_checkpoints"
+  - README.md
+  - tests
+  - benchmarks
+  - drag_series
+  - book/_ext
+  - "*.egg-info"
+  - .ci
+  - .git
+
+# Every notebook is re-executed at every build; any cell error fails the build.
+execute:
+  execute_notebooks: force
+  timeout: 600
+  raise_on_error: true
+  allow_errors: false
+  run_in_temp: false
+  stderr_output: show
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - colon_fence
+    - dollarmath
+    - linkify
+    - substitution
+
+bibtex_bibfiles:
+  - book/references.bib
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  use_multitoc_numbering: true
+  home_page_in_navbar: true
+  comments:
+    hypothesis: false
+    utterances: false
+
+# The book is read offline: no Binder / JupyterHub / Colab / Thebe buttons.
+launch_buttons:
+  notebook_interface: jupyterlab
+  binderhub_url: ""
+  jupyterhub_url: ""
+  colab_url: ""
+  deepnote_url: ""
+  thebe: false
+
+# No public repository URL (an empty URL switches the repository links off;
+# jupyter-book's default would point at jupyter-book's own repository).
+repository:
+  url: ""
+
+sphinx:
+  # Serves MathJax 3 from _build/html/_static/mathjax/ instead of a CDN.
+  extra_extensions:
+    - sphinx-mathjax-offline
+  # MathJax on every page, also those whose only math is a chapter title in
+  # the navigation (book/_ext/mathjax_all_pages.py).
+  local_extensions:
+    mathjax_all_pages: book/_ext
+  config:
+    nb_merge_streams: true
+    # The paper's own macro (\DeclareMathOperator{\arsinh}{arsinh}).
+    mathjax3_config:
+      tex:
+        macros:
+          arsinh: "\\operatorname{arsinh}"
+    bibtex_reference_style: author_year
+    bibtex_default_style: plain

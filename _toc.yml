@@ -1,0 +1,7 @@
+# Table of contents (Jupyter Book 1, sphinx-external-toc format).
+# Only the files listed here are built (only_build_toc_files in _config.yml).
+format: jb-book
+root: book/index
+chapters:
+  - file: book/quadratic_drag
+  - file: book/references
