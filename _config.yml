@@ -19,6 +19,8 @@ exclude_patterns:
   - "*.egg-info"
   - .ci
   - .git
+  - "**/.pytest_cache"
+  - .pytest_cache
 
 # Every notebook is re-executed at every build; any cell error fails the build.
 execute:
@@ -68,6 +70,8 @@ sphinx:
   # Serves MathJax 3 from _build/html/_static/mathjax/ instead of a CDN.
   extra_extensions:
     - sphinx-mathjax-offline
+    - sphinx.ext.autodoc
+    - sphinx.ext.napoleon
   # MathJax on every page, also those whose only math is a chapter title in
   # the navigation (book/_ext/mathjax_all_pages.py).
   local_extensions:
@@ -81,3 +85,15 @@ sphinx:
           arsinh: "\\operatorname{arsinh}"
     bibtex_reference_style: author_year
     bibtex_default_style: plain
+    autodoc_member_order: bysource
+    autodoc_default_options:
+      members: true
+      show-inheritance: true
+    napoleon_numpy_docstring: true
+    napoleon_google_docstring: false
+    # Types in docstrings are prose ("float or array of shape (M,)"), not
+    # cross-reference targets; without intersphinx (the book builds offline)
+    # they would only produce nitpicky warnings.
+    napoleon_use_param: false
+    napoleon_use_rtype: false
+    autodoc_typehints: none

@@ -4,4 +4,5 @@ format: jb-book
 root: book/index
 chapters:
   - file: book/quadratic_drag
+  - file: book/api
   - file: book/references

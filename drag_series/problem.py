@@ -141,7 +141,7 @@ class Problem:
 
     def symbolic_coefficients(self, order: int) -> list:
         """Coefficients ``0..order`` as simplified sympy expressions in the
-        symbols of :attr:`symbols`."""
+        symbols of the class attribute ``symbols``."""
         order = check.order(order)
         coeffs = self._resolvent(**self._symbolic_values()).coefficients(order)
         return [self._simplify(c) for c in coeffs]

@@ -31,7 +31,7 @@ from .taylor import Series, integral, sqrt, elementary
 
 __all__ = ["QuadraticDrag", "QuadraticPartialSum", "SYMBOLS"]
 
-#: sympy symbols used by :meth:`QuadraticDrag.symbolic_coefficients`
+#: sympy symbols used by ``QuadraticDrag.symbolic_coefficients``
 SYMBOLS = {
     "alpha": sympy.Symbol("alpha", positive=True),
     "g": sympy.Symbol("g", positive=True),
@@ -71,6 +71,8 @@ class QuadraticDrag(Problem):
     fluid_velocity : (float, float)
         The uniform fluid velocity :math:`\mathbf V = (V_x, V_y)`.
 
+    Notes
+    -----
     Units are arbitrary but consistent; with ``alpha = g = 1`` (the paper's
     choice) velocities are in units of the terminal velocity
     :math:`v_\infty = \sqrt{g/\alpha}` and times in :math:`v_\infty/g`.

@@ -6,18 +6,14 @@ Every operation below gives coefficient :math:`n` of the result from coefficient
 :math:`N` coefficients cost :math:`O(N^2)` (the classical rules of automatic
 Taylor differentiation, see Jorba & Zou 2005, or McIlroy 1999):
 
-=============  ===============================================================
-operation      coefficient recurrence
-=============  ===============================================================
-``a * b``      :math:`c_n = \sum_{k=0}^{n} a_k b_{n-k}`
-``a / b``      :math:`q_n = (a_n - \sum_{k=1}^{n} b_k q_{n-k}) / b_0`
-``sqrt(a)``    :math:`s_n = (a_n - \sum_{k=1}^{n-1} s_k s_{n-k}) / (2 s_0)`
-``a ** p``     :math:`r_n = \frac{1}{n a_0}\sum_{k=1}^{n} (k p - (n-k))\, a_k r_{n-k}`
-``exp(a)``     :math:`e_n = \frac1n \sum_{k=1}^{n} k\, a_k e_{n-k}`
-``log(a)``     :math:`l_n = (a_n - \frac1n\sum_{k=1}^{n-1} k\, l_k a_{n-k}) / a_0`
-``integral``   :math:`I_n = a_{n-1}/n`, :math:`I_0` = constant of integration
-``derivative`` :math:`d_n = (n+1) a_{n+1}`
-=============  ===============================================================
+* ``a * b``: :math:`c_n = \sum_{k=0}^{n} a_k b_{n-k}`
+* ``a / b``: :math:`q_n = (a_n - \sum_{k=1}^{n} b_k q_{n-k}) / b_0`
+* ``sqrt(a)``: :math:`s_n = (a_n - \sum_{k=1}^{n-1} s_k s_{n-k}) / (2 s_0)`
+* ``a ** p``: :math:`r_n = \frac{1}{n a_0}\sum_{k=1}^{n} (k p - (n-k))\, a_k r_{n-k}`
+* ``exp(a)``: :math:`e_n = \frac1n \sum_{k=1}^{n} k\, a_k e_{n-k}`
+* ``log(a)``: :math:`l_n = (a_n - \frac1n\sum_{k=1}^{n-1} k\, l_k a_{n-k}) / a_0`
+* ``integral``: :math:`I_n = a_{n-1}/n`, :math:`I_0` the constant of integration
+* ``derivative``: :math:`d_n = (n+1) a_{n+1}`
 
 The coefficients may be of three number kinds, and the same code runs on all of
 them unchanged:
