@@ -4,5 +4,6 @@ format: jb-book
 root: book/index
 chapters:
   - file: book/quadratic_drag
+  - file: book/power_linear_drag
   - file: book/api
   - file: book/references

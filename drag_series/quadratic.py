@@ -29,7 +29,7 @@ from . import _validate as check
 from .problem import PartialSum, Problem, _expand
 from .taylor import Series, integral, sqrt, elementary
 
-__all__ = ["QuadraticDrag", "QuadraticPartialSum", "SYMBOLS"]
+__all__ = ["QuadraticDrag", "UniformFluidProblem", "PhiPartialSum", "SYMBOLS"]
 
 #: sympy symbols used by ``QuadraticDrag.symbolic_coefficients``
 SYMBOLS = {
@@ -55,7 +55,72 @@ def resolvent_phi(ux0, uy0, alpha, g, u0=None) -> Series:
         alpha * sqrt(ux0 ** 2 + (uy0 - g * Phi) ** 2, s0=u0), zero + 1), zero))
 
 
-class QuadraticDrag(Problem):
+class UniformFluidProblem(Problem):
+    r"""Base of the problems in a uniform fluid whose resolvent is :math:`\Phi`
+    (quadratic drag and power-law plus linear drag): the launch data
+    ``ux0, uy0, g, fluid_velocity``, the original state, and the recovery of
+    :math:`\Phi, \phi` from a solution of the original equations."""
+
+    def _set_launch(self, ux0, uy0, g, fluid_velocity):
+        """Validate and store the launch data shared by these problems."""
+        ux0 = check.real_array("ux0", ux0)
+        uy0 = check.real_array("uy0", uy0)
+        if not np.all(ux0 > 0):
+            raise ValueError(
+                f"ux0 must be > 0 (the paper's condition eq:initcond_ux; ux0 = 0 is "
+                f"purely vertical motion), got {ux0!r}")
+        self.ux0, self.uy0 = check.broadcast(ux0=ux0, uy0=uy0)
+        self.g = check.positive("g", g, scalar=True)
+        if np.shape(fluid_velocity) != (2,):
+            raise ValueError(f"fluid_velocity must be a pair (Vx, Vy), got {fluid_velocity!r}")
+        self.fluid_velocity = tuple(check.real_scalar(n, v) for n, v in
+                                    zip(("fluid_velocity[0]", "fluid_velocity[1]"), fluid_velocity))
+
+    @classmethod
+    def from_launch(cls, v0, angle_deg, *args, fluid_velocity=(0.0, 0.0), **kwargs):
+        r"""A launch at absolute speed ``v0`` and angle ``angle_deg`` (degrees above
+        the horizontal); :math:`\mathbf u_0 = \mathbf v_0 - \mathbf V`
+        (``eq:defRelVel``).  Further arguments are the drag parameters of the
+        class's constructor."""
+        v0 = check.nonnegative("v0", v0)
+        angle = check.real_array("angle_deg", angle_deg)
+        if not np.all((angle > -90) & (angle < 90)):
+            raise ValueError(f"angle_deg must lie in (-90, 90), got {angle_deg!r}")
+        rad = np.deg2rad(angle)
+        Vx, Vy = fluid_velocity
+        return cls(v0 * np.cos(rad) - Vx, v0 * np.sin(rad) - Vy, *args,
+                   fluid_velocity=fluid_velocity, **kwargs)
+
+    @property
+    def u0(self):
+        r""":math:`u_0 = \|\mathbf u_0\|`."""
+        return np.hypot(self.ux0, self.uy0)
+
+    @property
+    def theta0(self):
+        r""":math:`\theta_0 = \arctan(u_{y,0}/u_{x,0})` in radians."""
+        return np.arctan2(self.uy0, self.ux0)
+
+    def initial_state(self):
+        """``(x0, y0, vx0, vy0)``: launch from the origin with ``v0 = u0 + V``."""
+        Vx, Vy = self.fluid_velocity
+        zero = np.zeros(self.batch_shape)
+        return zero, zero, self.ux0 + Vx, self.uy0 + Vy
+
+    def resolvent_from_state(self, vx, vy):
+        r"""``(Phi, phi)`` recovered from a solution of the ORIGINAL equations:
+        :math:`\phi = u_{x,0}/u_x` (``eq:basicproblemxcompform``) and
+        :math:`\Phi = (u_{y,0} - u_y\phi)/g` (``eq:basicproblemycompform``).
+        Used to compare the series of Phi with an independent solution
+        (Figure 3 of the paper)."""
+        Vx, Vy = self.fluid_velocity
+        ux, uy = np.asarray(vx) - Vx, np.asarray(vy) - Vy
+        phi = _expand(self.ux0, ux) / ux
+        Phi = (_expand(self.uy0, uy) - uy * phi) / self.g
+        return Phi, phi
+
+
+class QuadraticDrag(UniformFluidProblem):
     r"""A launch under quadratic drag in a uniform fluid.
 
     Parameters
@@ -87,43 +152,14 @@ class QuadraticDrag(Problem):
     _parameter_names = ("ux0", "uy0", "alpha", "g")
 
     def __init__(self, ux0, uy0, alpha=1.0, g=1.0, fluid_velocity=(0.0, 0.0)):
-        ux0 = check.real_array("ux0", ux0)
-        uy0 = check.real_array("uy0", uy0)
-        if not np.all(ux0 > 0):
-            raise ValueError(
-                f"ux0 must be > 0 (the paper's condition eq:initcond_ux; ux0 = 0 is "
-                f"purely vertical motion), got {ux0!r}")
-        self.ux0, self.uy0 = check.broadcast(ux0=ux0, uy0=uy0)
+        self._set_launch(ux0, uy0, g, fluid_velocity)
         self.alpha = check.nonnegative("alpha", alpha, scalar=True)
-        self.g = check.positive("g", g, scalar=True)
-        if np.shape(fluid_velocity) != (2,):
-            raise ValueError(f"fluid_velocity must be a pair (Vx, Vy), got {fluid_velocity!r}")
-        self.fluid_velocity = tuple(check.real_scalar(n, v) for n, v in
-                                    zip(("fluid_velocity[0]", "fluid_velocity[1]"), fluid_velocity))
 
     @classmethod
     def from_launch(cls, v0, angle_deg, alpha=1.0, g=1.0, fluid_velocity=(0.0, 0.0)):
         r"""A launch at absolute speed ``v0`` and angle ``angle_deg`` (degrees above
         the horizontal); ``u0 = v0 - V`` follows (``eq:defRelVel``)."""
-        v0 = check.nonnegative("v0", v0)
-        angle = check.real_array("angle_deg", angle_deg)
-        if not np.all((angle > -90) & (angle < 90)):
-            raise ValueError(f"angle_deg must lie in (-90, 90), got {angle_deg!r}")
-        rad = np.deg2rad(angle)
-        Vx, Vy = fluid_velocity
-        return cls(v0 * np.cos(rad) - Vx, v0 * np.sin(rad) - Vy, alpha=alpha, g=g,
-                   fluid_velocity=fluid_velocity)
-
-    # -- derived launch quantities --------------------------------------------------
-    @property
-    def u0(self):
-        r""":math:`u_0 = \|\mathbf u_0\|`."""
-        return np.hypot(self.ux0, self.uy0)
-
-    @property
-    def theta0(self):
-        r""":math:`\theta_0 = \arctan(u_{y,0}/u_{x,0})` in radians."""
-        return np.arctan2(self.uy0, self.ux0)
+        return super().from_launch(v0, angle_deg, alpha=alpha, g=g, fluid_velocity=fluid_velocity)
 
     # -- the resolvent equation --------------------------------------------------------
     def _resolvent(self, ux0, uy0, alpha, g, u0=None):
@@ -140,12 +176,6 @@ class QuadraticDrag(Problem):
         return sympy.factor(sympy.trigsimp(sympy.simplify(expr)))
 
     # -- the original equations of motion --------------------------------------------
-    def initial_state(self):
-        """``(x0, y0, vx0, vy0)``: launch from the origin with ``v0 = u0 + V``."""
-        Vx, Vy = self.fluid_velocity
-        zero = np.zeros(self.batch_shape)
-        return zero, zero, self.ux0 + Vx, self.uy0 + Vy
-
     def equations_of_motion(self, t, state, lib=np):
         r"""Right-hand side of the original system (``eq:basicproblemodevec``)
         for ``state = (x, y, vx, vy)``: :math:`\dot{\mathbf x} = \mathbf v`,
@@ -157,23 +187,12 @@ class QuadraticDrag(Problem):
         speed = lib.sqrt(ux * ux + uy * uy)
         return [vx, vy, -self.alpha * speed * ux, -self.alpha * speed * uy - self.g]
 
-    def resolvent_from_state(self, vx, vy):
-        r"""``(Phi, phi)`` recovered from a solution of the ORIGINAL equations:
-        :math:`\phi = u_{x,0}/u_x` (``eq:basicproblemxcompform``) and
-        :math:`\Phi = (u_{y,0} - u_y\phi)/g` (``eq:basicproblemycompform``).
-        Used to compare the series of Phi with an independent solution
-        (Figure 3 of the paper)."""
-        Vx, Vy = self.fluid_velocity
-        ux, uy = np.asarray(vx) - Vx, np.asarray(vy) - Vy
-        phi = _expand(self.ux0, ux) / ux
-        Phi = (_expand(self.uy0, uy) - uy * phi) / self.g
-        return Phi, phi
-
     _partial_sum_class = None  # set below
 
 
-class QuadraticPartialSum(PartialSum):
-    r"""The paper's solution truncated after :math:`t^n` in :math:`\Phi`:
+class PhiPartialSum(PartialSum):
+    r"""The paper's solution truncated after :math:`t^n` in :math:`\Phi`
+    (for every problem whose resolvent is :math:`\Phi`):
     :math:`u_x = u_{x,0}/\phi_n`, :math:`u_y = (u_{y,0} - g\Phi_n)/\phi_n`
     (``eq:u_x-terms``, ``eq:u_y-terms``)."""
 
@@ -194,4 +213,5 @@ class QuadraticPartialSum(PartialSum):
         return ux, uy
 
 
-QuadraticDrag._partial_sum_class = QuadraticPartialSum
+QuadraticPartialSum = PhiPartialSum
+QuadraticDrag._partial_sum_class = PhiPartialSum
