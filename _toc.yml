@@ -4,6 +4,8 @@ format: jb-book
 root: book/index
 chapters:
   - file: book/quadratic_drag
+  - file: book/integral_of_motion
+  - file: book/limiting_cases
   - file: book/power_linear_drag
   - file: book/api
   - file: book/references
