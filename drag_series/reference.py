@@ -146,8 +146,9 @@ class FlightEvents:
 
 def flight_events(problem, t_max: float = 100.0, rtol: float = 1e-12,
                   atol: float = 1e-14) -> FlightEvents:
-    """Apex (``vy = 0``) and landing (``y = 0`` on the way down) found by
-    DOP853 event location on the original equations of motion.
+    """Apex (``vy = 0``) and landing (``y = 0``, the ground or the wall, on the
+    way down) found by DOP853 event location on the original equations of
+    motion.
 
     A launch with ``vy0 <= 0`` has its apex at ``t = 0``.  Raises
     ``ValueError`` if the projectile has not landed by ``t_max``.
@@ -165,7 +166,7 @@ def flight_events(problem, t_max: float = 100.0, rtol: float = 1e-12,
             return s[3]
 
         def land(t, s):
-            return s[1] - x0[1]
+            return s[1]
 
         apex.direction = -1
         land.terminal, land.direction = True, -1
