@@ -2,10 +2,23 @@
 # Only the files listed here are built (only_build_toc_files in _config.yml).
 format: jb-book
 root: book/index
-chapters:
-  - file: book/quadratic_drag
-  - file: book/integral_of_motion
-  - file: book/limiting_cases
-  - file: book/power_linear_drag
-  - file: book/api
-  - file: book/references
+parts:
+  - caption: Quadratic drag
+    chapters:
+      - file: book/quadratic_drag
+      - file: book/integral_of_motion
+      - file: book/limiting_cases
+  - caption: Generalizations
+    chapters:
+      - file: book/power_linear_drag
+  - caption: The open problem, and beyond
+    chapters:
+      - file: book/convergence
+      - file: book/beyond_the_radius
+  - caption: Using the results
+    chapters:
+      - file: book/physical_examples
+  - caption: Reference
+    chapters:
+      - file: book/api
+      - file: book/references

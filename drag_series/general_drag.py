@@ -196,7 +196,7 @@ class PowerLinearDrag(UniformFluidProblem):
     @property
     def theta(self):
         r"""The paper's :math:`\theta` in :math:`b_3`: the same angle as
-        :attr:`theta0`, :math:`\arctan(u_{y,0}/u_{x,0})` in radians."""
+        ``theta0``, :math:`\arctan(u_{y,0}/u_{x,0})` in radians."""
         return self.theta0
 
     def terminal_speed(self):

@@ -151,6 +151,54 @@ class Problem:
         order = check.order(order)
         return self._partial_sum_class(self, order, self.coefficients(order))
 
+    # -- beyond the radius: continuation by re-expansion (drag_series.continuation) --
+    def trajectory(self, t, rtol: float = 1e-12, dps: int | None = None,
+                   order: int | None = None):
+        """``(x, y, vx, vy)`` at the times ``t >= 0`` (any shape), for the whole
+        flight, by re-expanding the series along the motion; shape
+        ``batch + shape(t)``.  Float64 arrays, or object arrays of mpmath
+        numbers when ``dps`` is set.  See :func:`drag_series.continuation.trajectory`."""
+        from . import continuation
+        return continuation.trajectory(self, t, rtol=rtol, dps=dps, order=order)
+
+    def flight(self, rtol: float = 1e-12, dps: int | None = None, order: int | None = None,
+               t_max: float | None = None):
+        """Landing time and range, apex time and height (landing at ``y = 0``);
+        see :func:`drag_series.continuation.flight`."""
+        from . import continuation
+        return continuation.flight(self, rtol=rtol, dps=dps, order=order, t_max=t_max)
+
+    def _restart_values(self, values: dict, state) -> dict:
+        """Parameter values of the launch that starts from ``state = (x, y, vx, vy)``.
+
+        Hook of the continuation (:mod:`drag_series.continuation`): after a
+        step the motion goes on as a new launch of the same problem.
+        ``values`` (the current parameter values, as in :meth:`_values`) and
+        ``state`` hold float64 arrays of shape ``(M,)`` or mpmath numbers;
+        nothing is validated or rounded.  Each problem class implements it.
+        """
+        raise NotImplementedError(f"{type(self).__name__} does not implement _restart_values")
+
+    def _restarted(self, state) -> "Problem":
+        """A problem of the same class launched at ``t = 0`` from the float64
+        ``state = (x, y, vx, vy)`` (through :meth:`_restart_values`; the
+        position offset is not part of a uniform-fluid problem)."""
+        state = [np.asarray(s, dtype=float) for s in state]
+        out = copy.copy(self)
+        for name, value in self._restart_values(self._values(), state).items():
+            setattr(out, name, np.asarray(value, dtype=float))
+        return out
+
+    def _state_series(self, values: dict, x0, y0) -> dict:
+        """Lazy series of the motion of the launch with parameter ``values``
+        from ``(x0, y0)`` at ``t = 0``: keys ``"x", "y", "vx", "vy"``, the
+        resolvent (``"resolvent"``) and :math:`\\phi` (``"phi"``, the series the
+        velocity is divided by; the continuation's step control uses it).
+        Hook of the continuation; any number kind.  Each problem class
+        implements it.
+        """
+        raise NotImplementedError(f"{type(self).__name__} does not implement _state_series")
+
 
 class PartialSum:
     """A truncated resolvent series and the quantities built from it.

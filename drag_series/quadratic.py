@@ -27,7 +27,7 @@ import sympy
 
 from . import _validate as check
 from .problem import PartialSum, Problem, _expand
-from .taylor import Series, integral, sqrt, elementary
+from .taylor import Series, derivative, elementary, integral, sqrt
 
 __all__ = ["QuadraticDrag", "UniformFluidProblem", "PhiPartialSum", "SYMBOLS"]
 
@@ -118,6 +118,43 @@ class UniformFluidProblem(Problem):
         phi = _expand(self.ux0, ux) / ux
         Phi = (_expand(self.uy0, uy) - uy * phi) / self.g
         return Phi, phi
+
+    def _restart_values(self, values: dict, state) -> dict:
+        """Parameter values of the launch that starts from ``state = (x, y, vx, vy)``.
+
+        Hook of the continuation: after a step the motion goes on as a new
+        launch of the same problem.  ``values`` (the current parameter values,
+        as in :meth:`_values`) and ``state`` hold float64 arrays of shape
+        ``(M,)`` or mpmath numbers; nothing is validated or rounded.  In a
+        uniform fluid ``V`` the equations are autonomous in ``u``:
+        ``ux0 = vx - Vx``, ``uy0 = vy - Vy``, all other values unchanged.
+        """
+        x, y, vx, vy = state
+        Vx, Vy = self.fluid_velocity
+        out = dict(values)
+        out["ux0"] = vx - Vx
+        out["uy0"] = vy - Vy
+        return out
+
+    def _state_series(self, values: dict, x0, y0) -> dict:
+        """Lazy series of the motion of the launch with parameter ``values``
+        from ``(x0, y0)`` at ``t = 0``: keys ``"x", "y", "vx", "vy"``, the
+        resolvent (``"resolvent"``) and :math:`\\phi` (``"phi"``, the series the
+        velocity is divided by; the continuation's step control uses it).
+        Hook of the continuation; any number kind.
+
+        In a uniform fluid: :math:`\\Phi` from :meth:`_resolvent`,
+        ``ux = ux0/phi`` (``eq:basicproblemxcompform``),
+        ``uy = (uy0 - g Phi)/phi`` (``eq:basicproblemycompform``),
+        ``v = u + V``, ``x = x0 + int vx``, ``y = y0 + int vy``.
+        """
+        Phi = self._resolvent(**values)
+        phi = derivative(Phi)
+        Vx, Vy = self.fluid_velocity
+        vx = values["ux0"] / phi + Vx
+        vy = (values["uy0"] - values["g"] * Phi) / phi + Vy
+        return {"x": integral(vx, x0), "y": integral(vy, y0),
+                "vx": vx, "vy": vy, "resolvent": Phi, "phi": phi}
 
 
 class QuadraticDrag(UniformFluidProblem):

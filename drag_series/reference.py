@@ -148,16 +148,24 @@ def flight_events(problem, t_max: float = 100.0, rtol: float = 1e-12,
                   atol: float = 1e-14) -> FlightEvents:
     """Apex (``vy = 0``) and landing (``y = 0``, the ground or the wall, on the
     way down) found by DOP853 event location on the original equations of
-    motion.
+    motion, launch by launch: the independent check of every flight computed
+    from the series.
 
-    A launch with ``vy0 <= 0`` has its apex at ``t = 0``.  Raises
-    ``ValueError`` if the projectile has not landed by ``t_max``.
+    Conventions: a launch with ``vy0 <= 0`` has its apex at ``t = 0``; launched
+    from the ground (``y0 = 0``) with ``vy0 <= 0`` it also lands at ``t = 0``.
+    The landing event is armed only while ``vy < 0``, so the launch point is
+    never taken for a landing.  Raises ``ValueError`` if a launch has not
+    landed by ``t_max``.
     """
+    t_max = check.real_scalar("t_max", t_max)
     if not (t_max > 0):
         raise ValueError(f"t_max must be > 0, got {t_max!r}")
     out = []
     for p in problem.launches():
-        x0 = [float(np.asarray(c)) for c in p.initial_state()]
+        x0, y0, vx0, vy0 = (float(np.asarray(c)) for c in p.initial_state())
+        if vy0 <= 0 and y0 == 0:
+            out.append((0.0, y0, 0.0, x0))
+            continue
 
         def f(t, s, p=p):
             return p.equations_of_motion(t, s, np)
@@ -166,18 +174,18 @@ def flight_events(problem, t_max: float = 100.0, rtol: float = 1e-12,
             return s[3]
 
         def land(t, s):
-            return s[1]
+            return s[1] if s[3] < 0 else 1.0
 
         apex.direction = -1
         land.terminal, land.direction = True, -1
-        sol = solve_ivp(f, (0.0, t_max), x0, method="DOP853", rtol=rtol, atol=atol,
-                        events=(apex, land))
+        sol = solve_ivp(f, (0.0, t_max), [x0, y0, vx0, vy0], method="DOP853",
+                        rtol=rtol, atol=atol, events=(apex, land))
         if not sol.t_events[1].size:
             raise ValueError(f"the projectile does not land before t_max = {t_max}")
-        if x0[3] > 0 and sol.t_events[0].size:
+        if vy0 > 0:
             ta, ya = sol.t_events[0][0], sol.y_events[0][0][1]
         else:
-            ta, ya = 0.0, x0[1]
+            ta, ya = 0.0, y0
         out.append((ta, ya, sol.t_events[1][0], sol.y_events[1][0][0]))
     arr = np.array(out).reshape(problem.batch_shape + (4,))
     return FlightEvents(*(arr[..., j] for j in range(4)))

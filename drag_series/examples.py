@@ -1,0 +1,426 @@
+r"""Physical examples in SI units: launches of real objects, and the range
+errors of the paper's approximate solutions.
+
+The paper works in units with :math:`\alpha = g = 1` (section
+``sec:num_illustr``).  A real launch is given in metres, seconds and
+kilograms; quadratic drag then has the constant (after ``eq:basicproblemodevec``)
+
+.. math::
+    \alpha = \frac{C_d\,\varrho\,A}{2\,m_p},\qquad A = \frac{\pi d^2}{4},
+
+in 1/m, and the terminal velocity :math:`v_t = \sqrt{g/\alpha}` (the fixed
+point :math:`\mathbf u = (0, -v_t)` of ``eq:basicproblemodevec``).  The
+package's :class:`~drag_series.quadratic.QuadraticDrag` takes :math:`\alpha`
+and :math:`g` in any consistent units, so an SI launch is simply
+``QuadraticDrag.from_launch(v0, angle, alpha=alpha, g=9.81)`` (:func:`launch`).
+
+For a launch from the ground in still air, this module computes the time of
+flight, the range and the apex of
+
+* the vacuum parabola (:func:`vacuum_flight`, closed form);
+* the flat-trajectory approximation of Lamb and Parker (:func:`flat_flight`,
+  ``eq:Parker``, ``eq:quasi-horizontal``; range = the positive root of
+  :math:`y(x) = 0`);
+* the weak-drag approximations (:func:`weak_drag_flight`, velocity from
+  :func:`drag_series.limits.tsuboi_velocity` (``eq:tsuboiux`` corrected,
+  ``eq:tsuboiuy``) or :func:`drag_series.limits.weak_drag_velocity`,
+  integrated in time);
+
+and collects them with the full solution (:meth:`~drag_series.problem.Problem.flight`, the series
+continued along the motion) and the independent DOP853 reference
+(:func:`drag_series.reference.flight_events`) in :func:`approximation_ranges`.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from . import _validate as check
+from . import limits, reference
+from .problem import integrate_from_zero
+from .quadratic import QuadraticDrag
+
+__all__ = [
+    "G",
+    "AIR_DENSITY",
+    "sphere_alpha",
+    "alpha_from_terminal_velocity",
+    "terminal_velocity",
+    "drag_coefficient_for_terminal_velocity",
+    "launch",
+    "FlightNumbers",
+    "vacuum_flight",
+    "flat_flight",
+    "weak_drag_flight",
+    "APPROXIMATIONS",
+    "approximation_ranges",
+    "approximation_trajectories",
+    "format_approximations",
+    "single_series_angle",
+    "backward_blowup_time",
+]
+
+#: standard gravity [m/s^2] (the command line's default)
+G = 9.81
+#: density of air at sea level and 15 degrees C [kg/m^3]
+AIR_DENSITY = 1.225
+
+
+# ---------------------------------------------------------------------------
+# drag constants
+# ---------------------------------------------------------------------------
+def sphere_alpha(mass, diameter, drag_coefficient, fluid_density=AIR_DENSITY):
+    r"""The quadratic-drag constant of a sphere, :math:`\alpha = C_d\varrho A/(2m_p)`
+    with :math:`A = \pi d^2/4` (the shorthand defined after
+    ``eq:basicproblemodevec``).  SI units: ``mass`` [kg], ``diameter`` [m],
+    ``fluid_density`` [kg/m^3]; returns :math:`\alpha` [1/m].
+
+    >>> round(sphere_alpha(0.145, 0.074, 0.35), 7)   # a baseball
+    0.0063586
+    """
+    m = check.positive("mass", mass, scalar=True)
+    d = check.positive("diameter", diameter, scalar=True)
+    cd = check.positive("drag_coefficient", drag_coefficient, scalar=True)
+    rho = check.positive("fluid_density", fluid_density, scalar=True)
+    return cd * rho * (np.pi * d * d / 4) / (2 * m)
+
+
+def alpha_from_terminal_velocity(terminal_velocity, g=G):
+    r""":math:`\alpha = g/v_t^2` (the terminal fall :math:`\mathbf u = (0,-v_t)`
+    balances ``eq:basicproblemodevec``: :math:`\alpha v_t^2 = g`)."""
+    vt = check.positive("terminal_velocity", terminal_velocity, scalar=True)
+    g = check.positive("g", g, scalar=True)
+    return g / vt ** 2
+
+
+def terminal_velocity(alpha, g=G):
+    r""":math:`v_t = \sqrt{g/\alpha}`, the paper's velocity scale :math:`v_\infty`
+    (section ``sec:num_illustr``)."""
+    alpha = check.positive("alpha", alpha, scalar=True)
+    g = check.positive("g", g, scalar=True)
+    return float(np.sqrt(g / alpha))
+
+
+def drag_coefficient_for_terminal_velocity(terminal_velocity, mass, diameter,
+                                           fluid_density=AIR_DENSITY, g=G):
+    r"""The drag coefficient that gives a sphere the terminal velocity
+    :math:`v_t`: :math:`C_d = 2 m_p g/(\varrho A v_t^2)`, the inverse of
+    :func:`sphere_alpha` and :func:`alpha_from_terminal_velocity`."""
+    alpha = alpha_from_terminal_velocity(terminal_velocity, g)
+    return alpha / sphere_alpha(mass, diameter, 1.0, fluid_density)
+
+
+def launch(speed, angle_deg, terminal_velocity=None, *, mass=None, diameter=None,
+           drag_coefficient=None, fluid_density=AIR_DENSITY, g=G, wind=(0.0, 0.0)):
+    r"""A quadratic-drag launch in SI units, as a
+    :class:`~drag_series.quadratic.QuadraticDrag` with :math:`\alpha` in 1/m and
+    :math:`g` in m/s^2.
+
+    ``speed`` [m/s] and ``angle_deg`` [degrees above the horizontal] give the
+    absolute launch velocity :math:`\mathbf v_0`; ``wind = (V_x, V_y)`` [m/s] is
+    the uniform fluid velocity, so :math:`\mathbf u_0 = \mathbf v_0 - \mathbf V`
+    (``eq:defRelVel``) and ``u_{x,0} > 0`` is required (``eq:initcond_ux``).
+    The drag is given EITHER by ``terminal_velocity`` [m/s]
+    (:math:`\alpha = g/v_t^2`) OR by ``mass``, ``diameter`` and
+    ``drag_coefficient`` (and ``fluid_density``) of a sphere
+    (:func:`sphere_alpha`).
+    """
+    speed = check.positive("speed", speed, scalar=True)
+    angle = check.real_scalar("angle_deg", angle_deg)
+    if not -90 < angle < 90:
+        raise ValueError(f"angle_deg must lie in (-90, 90) degrees, got {angle_deg!r}")
+    g = check.positive("g", g, scalar=True)
+    sphere = {"mass": mass, "diameter": diameter, "drag_coefficient": drag_coefficient}
+    given = [k for k, v in sphere.items() if v is not None]
+    if terminal_velocity is not None and given:
+        raise ValueError(f"give either terminal_velocity or mass, diameter and "
+                         f"drag_coefficient, not both (got terminal_velocity and {', '.join(given)})")
+    if terminal_velocity is not None:
+        alpha = alpha_from_terminal_velocity(terminal_velocity, g)
+    elif len(given) == 3:
+        alpha = sphere_alpha(mass, diameter, drag_coefficient, fluid_density)
+    else:
+        missing = [k for k in sphere if sphere[k] is None]
+        raise ValueError(f"the drag needs terminal_velocity, or mass, diameter and "
+                         f"drag_coefficient (missing: {', '.join(missing)})")
+    if np.shape(wind) != (2,):
+        raise ValueError(f"wind must be a pair (Vx, Vy) in m/s, got {wind!r}")
+    wind = (check.real_scalar("wind[0]", wind[0]), check.real_scalar("wind[1]", wind[1]))
+    ux0 = speed * np.cos(np.deg2rad(angle)) - wind[0]
+    if not ux0 > 0:
+        raise ValueError(f"the horizontal velocity relative to the air, "
+                         f"ux0 = speed*cos(angle) - wind[0], must be > 0 (eq:initcond_ux), "
+                         f"got ux0 = {ux0:.6g} m/s")
+    return QuadraticDrag.from_launch(speed, angle, alpha=alpha, g=g, fluid_velocity=wind)
+
+
+# ---------------------------------------------------------------------------
+# flights of the approximations
+# ---------------------------------------------------------------------------
+@dataclass
+class FlightNumbers:
+    """Time of flight and range (landing at ``y = 0``), apex time and height.
+    NaN where the approximation does not land (or has no apex)."""
+
+    time: float
+    range: float
+    apex_time: float
+    apex_height: float
+
+
+def _launch_velocity(problem):
+    if problem.batch_shape != ():
+        raise ValueError("a single launch is needed here; use problem.launches()")
+    x0, y0, vx0, vy0 = (float(np.asarray(c)) for c in problem.initial_state())
+    if x0 != 0 or y0 != 0:
+        raise ValueError(f"a launch from the origin is needed, got ({x0}, {y0})")
+    if not vy0 > 0:
+        raise ValueError(f"a launch from the ground must go up: vy0 must be > 0, got {vy0!r}")
+    return vx0, vy0
+
+
+def _require_still_air(problem):
+    if tuple(problem.fluid_velocity) != (0.0, 0.0):
+        raise ValueError(f"the flat and weak-drag approximations are compared in still air "
+                         f"(fluid_velocity = (0, 0)), got {problem.fluid_velocity}")
+
+
+def vacuum_flight(problem) -> FlightNumbers:
+    r"""The flight without air (:math:`\alpha = 0`, hence no wind either) from the
+    same launch velocity: :math:`T = 2v_{y,0}/g`, :math:`X = v_{x,0}T`,
+    apex at :math:`T/2`, height :math:`v_{y,0}^2/(2g)`."""
+    vx0, vy0 = _launch_velocity(problem)
+    g = float(problem.g)
+    T = 2 * vy0 / g
+    return FlightNumbers(T, vx0 * T, T / 2, vy0 ** 2 / (2 * g))
+
+
+def flat_flight(problem) -> FlightNumbers:
+    r"""The flight of Lamb's and Parker's flat-trajectory solution (``eq:Parker``,
+    ``eq:quasi-horizontal``), still air, launch from the ground.
+
+    Range: the root :math:`x > 0` of
+    :math:`y(x) = \bigl(\frac{u_{y,0}}{u_{x,0}} + \frac{g}{2\alpha u_{x,0}^2}\bigr)x
+    - \frac{g}{4\alpha^2u_{x,0}^2}(e^{2\alpha x}-1)`, found by Brent's method on
+    :math:`y(x)/x` (which removes the root at 0; :math:`y` is concave, so the
+    positive root is unique).  Time: :math:`x = \ln(1+\alpha u_{x,0}t)/\alpha`
+    inverted.  Apex: :math:`u_y = 0` in ``eq:Parker``,
+    :math:`t_a = (\sqrt{1 + 2\alpha u_{x,0}u_{y,0}/g} - 1)/(\alpha u_{x,0})`.
+    """
+    _require_still_air(problem)
+    _launch_velocity(problem)
+    a, g = float(problem.alpha), float(problem.g)
+    ux0, uy0 = float(problem.ux0), float(problem.uy0)
+
+    def slope(x):
+        return float(limits.flat_trajectory(problem, x)) / x
+
+    hi = vacuum_flight(problem).range
+    while slope(hi) > 0:
+        hi *= 2.0
+    X = brentq(slope, np.finfo(float).tiny, hi, xtol=1e-15 * hi, rtol=4 * np.finfo(float).eps)
+    T = np.expm1(a * X) / (a * ux0)
+    ta = (np.sqrt(1 + 2 * a * ux0 * uy0 / g) - 1) / (a * ux0)
+    ya = float(limits.flat_position(problem, ta)[1])
+    return FlightNumbers(float(T), float(X), float(ta), ya)
+
+
+def _first_root(f, t_end, n=400):
+    """First root in (0, t_end] of a function with f(0+) > 0 (grid, then Brent); NaN if none."""
+    t = np.linspace(0.0, t_end, n + 1)[1:]
+    v = f(t)
+    below = np.nonzero(v <= 0)[0]
+    if not below.size or below[0] == 0:
+        return float("nan")
+    i = below[0]
+    return brentq(lambda s: float(f(np.array([s]))[0]), t[i - 1], t[i],
+                  xtol=1e-15 * t[i], rtol=4 * np.finfo(float).eps)
+
+
+def weak_drag_flight(problem, velocity=limits.tsuboi_velocity, horizon=2.0,
+                     **options) -> FlightNumbers:
+    r"""The flight of a weak-drag approximation of the velocity, integrated in time.
+
+    ``velocity(problem, t, **options)`` returns ``(u_x, u_y)``; the default is
+    Tsuboi's (:func:`drag_series.limits.tsuboi_velocity`, ``eq:tsuboiux``
+    corrected and ``eq:tsuboiuy``; also
+    :func:`~drag_series.limits.tsuboi_velocity_printed` and
+    :func:`~drag_series.limits.weak_drag_velocity`).  Position
+    :math:`x = \int_0^t u_x`, :math:`y = \int_0^t u_y` by Gauss-Legendre
+    quadrature (exact for the polynomials of Tsuboi).  Landing: the first root
+    of :math:`y(t)` in :math:`(0, \text{horizon}\cdot T_{\rm vac}]`; apex: the
+    first root of :math:`u_y`.  Still air, launch from the ground.  A polynomial
+    approximation may turn up again before it reaches the ground: then the
+    entries are NaN (reported, not hidden).
+    """
+    _require_still_air(problem)
+    _launch_velocity(problem)
+    horizon = check.positive("horizon", horizon, scalar=True)
+    t_end = horizon * vacuum_flight(problem).time
+
+    def ux(t):
+        return velocity(problem, t, **options)[0]
+
+    def uy(t):
+        return velocity(problem, t, **options)[1]
+
+    def y(t):
+        return integrate_from_zero(uy, t)
+
+    T = _first_root(y, t_end)
+    ta = _first_root(uy, t_end)
+    X = float(integrate_from_zero(ux, [T])[0]) if np.isfinite(T) else float("nan")
+    ya = float(y(np.array([ta]))[0]) if np.isfinite(ta) else float("nan")
+    return FlightNumbers(float(T), X, float(ta), ya)
+
+
+#: the approximations compared by :func:`approximation_ranges`, with a label
+APPROXIMATIONS = {
+    "series": "full solution: series continued along the motion (problem.flight)",
+    "reference": "DOP853 on the original equations (reference.flight_events)",
+    "flat": "flat trajectory, Lamb/Parker (eq:Parker, eq:quasi-horizontal)",
+    "tsuboi": "weak drag, Tsuboi (eq:tsuboiux corrected, eq:tsuboiuy), small angle",
+    "tsuboi_printed": "weak drag, Tsuboi as printed (eq:tsuboiux with the misprint)",
+    "first_order": "weak drag, exact first order in alpha (limits.weak_drag_velocity)",
+    "vacuum": "no drag (parabola)",
+}
+
+
+def approximation_ranges(problem) -> dict:
+    r"""Time of flight, range and apex of every entry of :data:`APPROXIMATIONS`
+    for one launch from the ground in still air: a dict name ->
+    :class:`FlightNumbers`.  ``"series"`` is :meth:`~drag_series.problem.Problem.flight` (the
+    paper's series re-expanded along the motion, ``rtol=1e-12``),
+    ``"reference"`` the independent DOP853 event location of
+    :func:`drag_series.reference.flight_events`."""
+    _require_still_air(problem)
+    _launch_velocity(problem)
+    f = problem.flight()
+    r = reference.flight_events(problem, t_max=10 * vacuum_flight(problem).time)
+    return {
+        "series": FlightNumbers(float(f.time), float(f.range), float(f.apex_time),
+                                float(f.apex_height)),
+        "reference": FlightNumbers(float(r.time), float(r.range), float(r.apex_time),
+                                   float(r.apex_height)),
+        "flat": flat_flight(problem),
+        "tsuboi": weak_drag_flight(problem, limits.tsuboi_velocity),
+        "tsuboi_printed": weak_drag_flight(problem, limits.tsuboi_velocity_printed),
+        "first_order": weak_drag_flight(problem, limits.weak_drag_velocity),
+        "vacuum": vacuum_flight(problem),
+    }
+
+
+def approximation_trajectories(problem, n: int = 300) -> dict:
+    r"""Trajectories ``(x, y)`` [arrays of ``n`` points] of the full solution
+    (:meth:`~drag_series.problem.Problem.trajectory`), the flat approximation
+    (:func:`drag_series.limits.flat_position`), Tsuboi's weak-drag
+    approximation (:func:`drag_series.limits.tsuboi_velocity` integrated) and
+    the vacuum parabola, each from launch to its own landing (the weak-drag
+    curve up to ``1.2`` vacuum flight times if it does not land)."""
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 2:
+        raise ValueError(f"n must be an integer >= 2, got {n!r}")
+    _require_still_air(problem)
+    vx0, vy0 = _launch_velocity(problem)
+    vac = vacuum_flight(problem)
+    out = {}
+    t = np.linspace(0.0, float(problem.flight().time), n)
+    out["series"] = problem.trajectory(t)[:2]
+    out["flat"] = limits.flat_position(problem, np.linspace(0.0, flat_flight(problem).time, n))
+    T = weak_drag_flight(problem).time
+    t = np.linspace(0.0, T if np.isfinite(T) else 1.2 * vac.time, n)
+    out["tsuboi"] = tuple(integrate_from_zero(lambda s, j=j: limits.tsuboi_velocity(problem, s)[j], t)
+                          for j in (0, 1))
+    t = np.linspace(0.0, vac.time, n)
+    out["vacuum"] = (vx0 * t, vy0 * t - 0.5 * float(problem.g) * t ** 2)
+    return out
+
+
+def format_approximations(results: dict, reference: str = "reference") -> str:
+    """A text table of :func:`approximation_ranges` results: time of flight,
+    range, apex time and height (4 to 6 significant digits) and the relative
+    range error against ``results[reference]``."""
+    ref = results[reference].range
+    lines = [f"{'':15s}{'T [s]':>10s}{'range [m]':>12s}{'t_apex [s]':>12s}"
+             f"{'y_apex [m]':>12s}{'range error':>13s}"]
+    for name, r in results.items():
+        err = r.range / ref - 1
+        lines.append(f"{name:15s}{r.time:10.5g}{r.range:12.6g}{r.apex_time:12.5g}"
+                     f"{r.apex_height:12.5g}{err:+13.2e}")
+    return "\n".join(lines)
+
+
+# ---------------------------------------------------------------------------
+# does one series cover the flight?
+# ---------------------------------------------------------------------------
+def single_series_angle(speed, alpha, g=G, bracket=(1.0, 89.0)) -> float:
+    r"""The launch angle :math:`\theta_c` [degrees] at which the convergence
+    radius :math:`R` of the series of :math:`\Phi` about the launch
+    (:func:`drag_series.convergence.radius`, ``eq:basicproblempowerseriesphi``)
+    equals the time of flight :math:`T` (:meth:`~drag_series.problem.Problem.flight`), for a launch
+    from the ground at ``speed`` [m/s] in still air with quadratic drag
+    ``alpha`` [1/m].  Below :math:`\theta_c` one series covers the flight.
+
+    Weak-drag limit: the nearest singularity tends to the complex zero
+    :math:`t_* = (u_{y,0} + i u_{x,0})/g` of the vacuum speed, so
+    :math:`R \to u_0/g` while :math:`T \to 2u_{y,0}/g`, and
+    :math:`\theta_c \to 30^\circ` (:math:`\sin\theta_c = 1/2`).
+
+    Brent's method on :math:`R - T` over ``bracket``; raises ``ValueError``
+    unless :math:`R > T` at the lower and :math:`R < T` at the upper end
+    (a single crossing is assumed inside).
+    """
+    from . import convergence
+    speed = check.positive("speed", speed, scalar=True)
+    alpha = check.positive("alpha", alpha, scalar=True)
+    g = check.positive("g", g, scalar=True)
+    lo, hi = (check.real_scalar("bracket", b) for b in bracket)
+    if not 0 < lo < hi < 90:
+        raise ValueError(f"bracket must satisfy 0 < lo < hi < 90 degrees, got {bracket!r}")
+
+    def gap(angle):
+        p = QuadraticDrag.from_launch(speed, angle, alpha=alpha, g=g)
+        return float(convergence.radius(p)) - float(p.flight().time)
+
+    if not (gap(lo) > 0 > gap(hi)):
+        raise ValueError(f"R - T does not change sign from + to - over the bracket {bracket!r}")
+    return brentq(gap, lo, hi, xtol=1e-10, rtol=4 * np.finfo(float).eps)
+
+
+def backward_blowup_time(problem, speed=1e12, t_min=-1e3) -> float:
+    r"""The time :math:`t_z < 0` at which the ORIGINAL equations of motion,
+    integrated backwards from the launch (DOP853, ``rtol=1e-12``), reach the
+    relative speed ``speed``: an approximation, from the equations alone, of the
+    pole of :math:`u_x = u_{x,0}/\phi` where :math:`\phi(t_z) = 0`
+    (``eq:gendragsolformx``).  Backwards in time the drag accelerates, and for
+    :math:`k > 0` the speed blows up in finite time: near :math:`t_z` the
+    resolvent equation gives :math:`\dot\phi \simeq \alpha S^k\phi^{1-2k}`
+    (:math:`S = u_{x,0}^2 + (u_{y,0}-g\Phi)^2` at :math:`t_z`), so
+    :math:`\phi^{2k} \simeq 2k\alpha S^k (t - t_z)` and the error of the
+    returned time decays like ``speed**(-2k)``.  For
+    :class:`~drag_series.general_drag.PowerLinearDrag` with non-integer
+    :math:`1-2k` the right side holds :math:`\phi^{1-2k}`, and
+    :math:`t_z` is a branch point of :math:`\Phi`; for quadratic drag
+    (:math:`k = 1/2`) it is not.  Raises ``ValueError`` if ``speed`` is not
+    reached after ``t_min``.
+    """
+    from scipy.integrate import solve_ivp
+    if problem.batch_shape != ():
+        raise ValueError("backward_blowup_time takes a single launch")
+    speed = check.positive("speed", speed, scalar=True)
+    t_min = check.real_scalar("t_min", t_min)
+    if not t_min < 0:
+        raise ValueError(f"t_min must be < 0, got {t_min!r}")
+    Vx, Vy = problem.fluid_velocity
+    state0 = [float(np.asarray(c)) for c in problem.initial_state()]
+
+    def fast(_, s):
+        return np.hypot(s[2] - Vx, s[3] - Vy) - speed
+
+    fast.terminal = True
+    sol = solve_ivp(lambda t, s: problem.equations_of_motion(t, s, np), (0.0, t_min), state0,
+                    method="DOP853", rtol=1e-12, atol=1e-14, events=fast)
+    if not sol.t_events[0].size:
+        raise ValueError(f"the speed {speed:g} is not reached backwards until t_min = {t_min:g}")
+    return float(sol.t_events[0][0])

@@ -1,0 +1,358 @@
+"""Continuation beyond the radius: the whole flight by re-expansion, checked
+against independent solutions of the ORIGINAL equations of motion (scipy
+DOP853 at rtol 1e-12, mpmath odefun at 30 digits, DOP853 event location)."""
+
+import mpmath
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+import drag_series as ds
+from drag_series import continuation as C
+from drag_series import taylor as T
+
+
+def close(got, want, tol):
+    """max over entries of |got - want| / max(1, |want|)."""
+    got, want = np.asarray(got, dtype=float), np.asarray(want, dtype=float)
+    return np.max(np.abs(got - want) / np.maximum(1.0, np.abs(want)))
+
+
+def dop853_events(problem):
+    """Landing (y = 0, decreasing) and apex (vy = 0, decreasing) of each launch
+    by DOP853 event location on the original equations."""
+    out = []
+    for p in problem.launches():
+        def land(t, s):
+            return s[1]
+        land.terminal, land.direction = True, -1
+
+        def apex(t, s):
+            return s[3]
+        apex.direction = -1
+        s0 = [float(np.asarray(c)) for c in p.initial_state()]
+        sol = solve_ivp(lambda t, s: p.equations_of_motion(t, s), (0.0, 50.0), s0,
+                        method="DOP853", rtol=1e-12, atol=1e-14, events=[land, apex])
+        land_t, land_state = sol.t_events[0][-1], sol.y_events[0][-1]
+        apex_t, apex_state = sol.t_events[1][0], sol.y_events[1][0]
+        out.append((land_t, land_state[0], apex_t, apex_state[1]))
+    return np.array(out).T
+
+
+# ---------------------------------------------------------------------------
+# the recurrences of one step
+# ---------------------------------------------------------------------------
+def test_dot_rows_is_the_engines_sum():
+    """dot_rows over 2-D arrays gives the same sums as the engine's
+    mul_coefficient and div_coefficient (which loop over k in Python)."""
+    rng = np.random.default_rng(1)
+    a, b = rng.standard_normal((12, 7)), rng.standard_normal((12, 7))
+    b[0] += 3.0
+    for n in range(12):
+        # summation order differs (einsum vs loop): rounding only
+        np.testing.assert_allclose(C.dot_rows(a, b, 0, n, n), T.mul_coefficient(a, b, n),
+                                   rtol=1e-13, atol=1e-13)
+    q = T.divide(list(a), list(b))
+    for n in range(1, 12):
+        mine = (a[n] - C.dot_rows(b, np.array(q), 1, n, n)) / b[0]
+        np.testing.assert_allclose(mine, q[n], rtol=1e-12, atol=1e-12)  # rounding only
+
+
+@pytest.mark.parametrize("fluid", [(0.0, 0.0), (0.4, -0.3)])
+def test_fast_kernel_equals_lazy_engine(fluid):
+    """The vectorized kernel of quadratic drag gives the lazy engine's
+    coefficients of (x, y, vx, vy) and phi; its phi is the derivative of the
+    paper's series of Phi."""
+    p = ds.QuadraticDrag(np.array([0.3, 1.0, 2.5]), np.array([2.0, -0.5, 0.7]),
+                         alpha=1.3, g=0.8, fluid_velocity=fluid)
+    values = {k: np.broadcast_to(v, (3,)).astype(float) for k, v in p._values().items()}
+    x0, y0 = np.array([0.0, 1.0, -2.0]), np.array([0.5, 0.0, 3.0])
+    Z1, R1 = C.quadratic_state_coefficients(p.ux0, p.uy0, 1.3, 0.8, fluid, x0, y0, 20)
+    Z2, R2 = C.state_coefficients(p, values, x0, y0, 20)
+    scale = np.abs(Z2).max(axis=(1,))[:, None, :] + 1e-300
+    # symmetric halving of sum w_k w_{n-k} - s_k s_{n-k} reorders the sums: rounding only
+    assert np.max(np.abs(Z1 - Z2) / scale) < 1e-12
+    # R is phi = dPhi/dt: phi_n = (n+1) a_{n+1} with a_n the paper's coefficients
+    phi = p.coefficients(21)[:, 1:] * np.arange(1, 22)
+    np.testing.assert_allclose(R1[:, 0].T, phi, rtol=1e-12, atol=1e-15)  # rounding only
+    np.testing.assert_allclose(R2[:, 0].T, phi, rtol=1e-13, atol=1e-15)  # rounding only
+
+
+def test_mp_kernel_equals_lazy_engine():
+    p = ds.QuadraticDrag(0.7, 1.1, alpha=1.2, g=0.9, fluid_velocity=(0.1, 0.2))
+    with mpmath.workdps(30):
+        values = {k: mpmath.mpf(float(v)) for k, v in p._values().items()}
+        x0, y0 = mpmath.mpf(1) / 3, mpmath.mpf(0)
+        Z1, R1 = C._quadratic_state_coefficients_mp(
+            values["ux0"], values["uy0"], values["alpha"], values["g"], p.fluid_velocity,
+            x0, y0, 25)
+        series = p._state_series(values, x0, y0)
+        for comp, name in zip(Z1, C.STATE):
+            for a, b in zip(comp, series[name].coefficients(25)):
+                assert abs(a - b) <= mpmath.mpf(10) ** -26 * max(1, abs(b))  # 30-digit rounding
+        for a, b in zip(R1, series["phi"].coefficients(25)):
+            assert abs(a - b) <= mpmath.mpf(10) ** -26 * max(1, abs(b))
+
+
+def test_step_size_bounds_the_truncation_error():
+    """For geometric series c_n = rho^-n (radius rho) the chosen step keeps the
+    whole tail sum_{n>N} (h/rho)^n below rtol * max(|c_0|, |c_1| h)."""
+    N, rho, rtol = 15, 0.37, 1e-12
+    c = rho ** -np.arange(N + 1.0)
+    Z = np.repeat(c[:, None, None], 4, axis=1) * np.ones((1, 4, 2))
+    R = c[:, None, None] * np.ones((1, 1, 2))
+    h = C.step_size(Z, R, rtol)
+    r = h / rho
+    tail = r ** (N + 1) / (1 - r)                  # closed form of the neglected terms
+    assert np.all(tail <= rtol * np.maximum(1.0, h / rho))
+    assert np.all(h > 0.5 * rho * rtol ** (1 / N))  # and the step is not tiny
+
+
+# ---------------------------------------------------------------------------
+# the whole flight against DOP853 on the original equations
+# ---------------------------------------------------------------------------
+LAUNCHES = [
+    # (v0, angle, fluid velocity, t_end): 60 degrees v0 = 1 (the paper's Fig. 4/5),
+    # high speed v0/v_t = 3 at 80 degrees, a flat and a downward launch, wind
+    (1.0, 60.0, (0.0, 0.0), 3.0),
+    (3.0, 80.0, (0.0, 0.0), 4.0),
+    (2.0, 10.0, (0.0, 0.0), 2.0),
+    (0.5, -30.0, (0.0, 0.0), 2.0),
+    (1.5, 45.0, (-0.5, 0.2), 3.0),
+]
+
+
+@pytest.mark.parametrize("v0, angle, fluid, t_end", LAUNCHES)
+def test_trajectory_against_dop853(v0, angle, fluid, t_end):
+    p = ds.QuadraticDrag.from_launch(v0, angle, fluid_velocity=fluid)
+    t = np.linspace(0.0, t_end, 41)
+    ref = ds.reference.solve(p, t, method="DOP853")
+    got = p.trajectory(t, rtol=1e-12)
+    for g, w in zip(got, (ref.x, ref.y, ref.vx, ref.vy)):
+        assert close(g, w, 1e-9) < 1e-9   # two rtol-1e-12 integrations over ~30 steps
+
+
+@pytest.mark.parametrize("order", [8, 30])
+def test_other_orders_agree_with_dop853(order):
+    p = ds.QuadraticDrag.from_launch(1.0, 60.0)
+    t = np.linspace(0.0, 3.0, 13)
+    ref = ds.reference.solve(p, t)
+    got = p.trajectory(t, order=order)
+    for g, w in zip(got, (ref.x, ref.y, ref.vx, ref.vy)):
+        assert close(g, w, 1e-9) < 1e-9   # tolerance is per step, whatever the order
+
+
+def test_batch_equals_singles_and_shapes():
+    v0 = np.array([1.0, 3.0, 2.0, 0.5, 1.2])
+    angle = np.array([60.0, 80.0, 10.0, -30.0, 45.0])
+    p = ds.QuadraticDrag.from_launch(v0, angle)
+    t = np.array([[2.0, 0.0, 0.3], [1.1, 2.0, 3.5]])   # unsorted, duplicated, 2-D
+    batch = p.trajectory(t)
+    assert all(c.shape == (5, 2, 3) for c in batch)
+    for i, q in enumerate(p.launches()):
+        single = q.trajectory(t)
+        assert all(c.shape == (2, 3) for c in single)
+        for b, s in zip(batch, single):
+            # same arithmetic per launch; einsum may vectorize a batch of 1 differently
+            np.testing.assert_allclose(b[i], s, rtol=1e-14, atol=1e-15)
+    x, y, vx, vy = p.trajectory(t)
+    np.testing.assert_array_equal(x[:, 0, 0], x[:, 1, 1])          # the duplicate t = 2
+    np.testing.assert_array_equal(vx[:, 0, 1], p.ux0)              # t = 0 is the launch
+
+
+def test_restarted_problem_continues_the_flight():
+    """The hook: a problem restarted from the DOP853 state at t1 = 0.9 continues
+    the DOP853 flight (positions offset by the state at t1)."""
+    p = ds.QuadraticDrag.from_launch(1.0, 60.0, fluid_velocity=(0.3, 0.1))
+    ref = ds.reference.solve(p, np.linspace(0.9, 2.9, 11))
+    state = [c[0] for c in (ref.x, ref.y, ref.vx, ref.vy)]
+    q = p._restarted(state)
+    assert type(q) is type(p) and q.fluid_velocity == p.fluid_velocity
+    np.testing.assert_allclose([q.ux0, q.uy0], [state[2] - 0.3, state[3] - 0.1], rtol=1e-15)
+    x, y, vx, vy = q.trajectory(ref.t - 0.9)
+    for g, w in zip((x + state[0], y + state[1], vx, vy), (ref.x, ref.y, ref.vx, ref.vy)):
+        assert close(g, w, 1e-9) < 1e-9   # two rtol-1e-12 integrations
+
+
+def test_power_linear_drag_and_shear_flow_against_dop853():
+    """The generic path (lazy engine, the problems' own resolvent equations)."""
+    t = np.linspace(0.0, 3.0, 16)
+    for p in (ds.PowerLinearDrag.from_launch(np.array([1.0, 2.5]), np.array([60.0, 30.0]),
+                                             alpha=1.0, beta=0.5, k=0.3435),
+              ds.ShearFlow(np.array([1.0, 0.5]), np.array([0.8, -0.2]), np.array([0.1, 0.5]),
+                           alpha=1.0, gamma=np.array([2.0, -1.0]))):
+        ref = ds.reference.solve(p, t)
+        got = p.trajectory(t)
+        for g, w in zip(got, (ref.x, ref.y, ref.vx, ref.vy)):
+            assert close(g, w, 1e-9) < 1e-9   # two rtol-1e-12 integrations
+
+
+# ---------------------------------------------------------------------------
+# 30 digits against mpmath's odefun
+# ---------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def odefun_60():
+    """mpmath odefun (Taylor method) on the original equations, 60 degrees, v0 = 1."""
+    p = ds.QuadraticDrag.from_launch(1.0, 60.0)
+    with mpmath.workdps(30):
+        s0 = [mpmath.mpf(float(np.asarray(c))) for c in p.initial_state()]
+        sol = mpmath.odefun(lambda t, s: p.equations_of_motion(t, s, mpmath), 0, s0)
+    return p, sol
+
+
+def test_trajectory_at_30_digits_against_odefun(odefun_60):
+    p, sol = odefun_60
+    t = [0.75, 1.5, 3.0]
+    got = p.trajectory(t, rtol=1e-25, dps=30)
+    assert all(c.dtype == object and isinstance(c[0], mpmath.mpf) for c in got)
+    with mpmath.workdps(30):
+        for j, tt in enumerate(t):
+            want = sol(mpmath.mpf(tt))
+            for c in range(4):
+                # rtol 1e-25 per step, ~25 steps, odefun's own error ~1e-30
+                assert abs(got[c][j] - want[c]) < mpmath.mpf(10) ** -22
+
+
+def test_flight_at_30_digits_against_odefun(odefun_60):
+    """At the landing time found by the series odefun's y vanishes, at the apex
+    time its vy vanishes, and range/height are odefun's x, y there."""
+    p, sol = odefun_60
+    f = p.flight(rtol=1e-25, dps=30)
+    with mpmath.workdps(30):
+        land, apex = sol(f.time), sol(f.apex_time)
+        eps = mpmath.mpf(10) ** -22   # as above
+        assert abs(land[1]) < eps and abs(land[0] - f.range) < eps
+        assert abs(apex[3]) < eps and abs(apex[1] - f.apex_height) < eps
+
+
+def test_shear_flow_at_30_digits_against_odefun():
+    """The generic mp path (lazy engine on mpf) for the shear flow's resolvent Psi."""
+    p = ds.ShearFlow(1.0, 0.8, 0.1, alpha=1.0, gamma=2.0)
+    t = [0.5, 1.5]
+    got = p.trajectory(t, rtol=1e-25, dps=30)
+    ref = ds.reference.solve(p, np.array(t), method="mpmath", dps=30)
+    with mpmath.workdps(30):
+        for c, name in zip(got, ("x", "y", "vx", "vy")):
+            for a, b in zip(c, ref.mp[name]):
+                assert abs(a - b) < mpmath.mpf(10) ** -22   # rtol 1e-25 per step
+
+
+# ---------------------------------------------------------------------------
+# flight: landing and apex
+# ---------------------------------------------------------------------------
+def test_flight_against_dop853_events():
+    p = ds.QuadraticDrag.from_launch(np.array([1.0, 3.0, 2.0, 0.5, 1.5]),
+                                     np.array([60.0, 80.0, 10.0, 45.0, 30.0]))
+    f = p.flight()
+    ref = dop853_events(p)
+    for got, want in zip((f.time, f.range, f.apex_time, f.apex_height), ref):
+        assert got.shape == (5,)
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-9)  # rtol-1e-12 event location
+
+
+def test_flight_in_wind_and_for_the_other_problems():
+    probs = [ds.QuadraticDrag.from_launch(1.5, 45.0, fluid_velocity=(-0.5, 0.2)),
+             ds.PowerLinearDrag.from_launch(2.0, 50.0, alpha=1.0, beta=0.5, k=0.3435),
+             ds.ShearFlow(1.0, 0.8, 0.1, alpha=1.0, gamma=2.0)]
+    for p in probs:
+        f = p.flight()
+        ref = dop853_events(p)
+        got = np.array([f.time, f.range, f.apex_time, f.apex_height], dtype=float)
+        np.testing.assert_allclose(got, ref[:, 0], rtol=0, atol=1e-9)  # as above
+
+
+def test_flight_conventions_for_downward_launches():
+    """vy0 <= 0: the apex is the launch; from the ground the flight ends at once;
+    from above (shear flow, y0 > 0) it ends at the wall time found by DOP853."""
+    f = ds.QuadraticDrag.from_launch(1.0, -20.0).flight()
+    assert (f.time, f.range, f.apex_time, f.apex_height) == (0.0, 0.0, 0.0, 0.0)
+    s = ds.ShearFlow(1.0, -0.3, 0.5, alpha=1.0, gamma=1.5)
+    f = s.flight()
+    assert f.apex_time == 0.0 and f.apex_height == 0.5
+    assert abs(f.time - s.wall_time()) < 1e-9  # rtol-1e-12 event location
+
+
+def test_no_landing_in_an_updraft_is_nan_with_a_warning():
+    """An updraft Vy = 2 > v_t = 1 carries the particle up for ever (vy -> 1)."""
+    p = ds.QuadraticDrag.from_launch(np.array([1.0, 1.0]), np.array([30.0, 60.0]),
+                                     fluid_velocity=(0.0, 2.0))
+    with pytest.warns(RuntimeWarning, match="did not land"):
+        f = p.flight(t_max=5.0)
+    assert np.all(np.isnan(f.time)) and np.all(np.isnan(f.range))
+
+
+# ---------------------------------------------------------------------------
+# Pade resummation of the single series
+# ---------------------------------------------------------------------------
+def test_pade_reaches_a_little_beyond_taylor_but_not_the_landing():
+    """60 degrees, v0 = 1 (radius ~1): with the same 41 coefficients, the Pade
+    approximant [20/20] of vy is far better than the Taylor partial sum at
+    t = 0.8, yet both fail at t = 1.2 < landing, where the continuation is exact
+    to DOP853's accuracy."""
+    p = ds.QuadraticDrag.from_launch(1.0, 60.0)
+    t = np.array([0.8, 1.2])
+    ref = ds.reference.solve(p, t)
+    pade_vy = C.pade_state(p, t, 20, dps=40)[3]
+    taylor_vy = p.series(40).velocity(t)[1]
+    cont_vy = p.trajectory(t)[3]
+    err_pade, err_taylor = np.abs(pade_vy - ref.vy), np.abs(taylor_vy - ref.vy)
+    assert err_pade[0] < 1e-6 and err_taylor[0] > 1e-5
+    assert err_pade[1] > 1e-2 and err_taylor[1] > 1e-2
+    assert np.all(np.abs(cont_vy - ref.vy) < 1e-9)
+
+
+# ---------------------------------------------------------------------------
+# bad input
+# ---------------------------------------------------------------------------
+@pytest.mark.parametrize("kwargs", [
+    dict(t=-0.1), dict(t=[0.5, np.nan]), dict(t=[np.inf]), dict(t="a"),
+    dict(t=1.0, rtol=0.0), dict(t=1.0, rtol=1.0), dict(t=1.0, rtol=-1e-3),
+    dict(t=1.0, rtol=np.nan), dict(t=1.0, rtol="x"), dict(t=1.0, rtol=1e-17),
+    dict(t=1.0, dps=10), dict(t=1.0, dps=20.5), dict(t=1.0, rtol=1e-25, dps=20),
+    dict(t=1.0, order=3), dict(t=1.0, order=5.0),
+])
+def test_trajectory_rejects_bad_input(kwargs):
+    p = ds.QuadraticDrag.from_launch(1.0, 60.0)
+    with pytest.raises(ValueError):
+        p.trajectory(**kwargs)
+
+
+@pytest.mark.parametrize("kwargs", [dict(rtol=0), dict(rtol=2.0), dict(dps=3),
+                                    dict(t_max=-1.0), dict(t_max=np.nan), dict(order=2)])
+def test_flight_rejects_bad_input(kwargs):
+    with pytest.raises(ValueError):
+        ds.QuadraticDrag.from_launch(1.0, 60.0).flight(**kwargs)
+
+
+def test_pade_rejects_batches_and_bad_degree():
+    p = ds.QuadraticDrag.from_launch(np.array([1.0, 2.0]), 45.0)
+    with pytest.raises(ValueError):
+        C.pade_state(p, 0.5, 10)
+    with pytest.raises(ValueError):
+        C.pade_state(p.launch(0), 0.5, 0)
+
+
+def test_reference_flight_is_the_dop853_event_location():
+    p = ds.QuadraticDrag.from_launch(np.array([1.0, 3.0, 0.7]), np.array([60.0, 80.0, -15.0]))
+    r = C.reference_flight(p)
+    mine = dop853_events(p.launch(0))[:, 0]
+    # same integrator and tolerances: equal up to rounding
+    np.testing.assert_allclose([r.time[0], r.range[0], r.apex_time[0], r.apex_height[0]],
+                               mine, rtol=1e-13)
+    assert (r.time[2], r.range[2], r.apex_time[2], r.apex_height[2]) == (0.0, 0.0, 0.0, 0.0)
+    with pytest.raises(ValueError):
+        C.reference_flight(ds.QuadraticDrag(1.0, 1.0, fluid_velocity=(0.0, 2.0)), t_max=5.0)
+
+
+@pytest.mark.parametrize("v0, angle", [(1.0, 60.0), (1.0, 80.0)])
+def test_steps_are_shortest_at_the_apex_of_steep_launches(v0, angle):
+    """The step follows the local radius of convergence, which is smallest
+    where u_x is small compared with u_y's rate of change: near the apex of a
+    steep launch (apex time from DOP853)."""
+    p = ds.QuadraticDrag.from_launch(v0, angle)
+    apex = C.reference_flight(p).apex_time
+    tk = C.step_times(p, 2.0)
+    assert tk[0] == 0.0 and tk[-1] == 2.0 and np.all(np.diff(tk) > 0)
+    h = np.diff(tk)[:-1]                   # the last step is cut at t_end
+    k = int(np.argmin(h))
+    assert tk[k] - 0.1 < apex < tk[k + 1] + 0.1
