@@ -112,6 +112,8 @@ PAPER_ITEMS = [
     ("eq:gendrag", "power-law plus linear drag", "power_linear_drag"),
     ("eq:gendragsolformx, eq:gendragsolformy", "velocity from the resolvent", "power_linear_drag"),
     ("eq:gendragpowerseriessol", "recursion and printed b_0..b_3", "power_linear_drag"),
+    ("pure and mixed terms", "mixed terms appear from the third order on", "power_linear_drag"),
+    ("non-superposition", "the solution is not the sum of the single-law solutions", "power_linear_drag"),
     ("Stokes limit", "alpha = 0 gives the closed-form Stokes solution", "power_linear_drag"),
     ("Schiller-Naumann", "the sphere's correlation as a special case", "power_linear_drag"),
     ("eq:velprofuxcomp, eq:velprofuycomp", "relative-velocity system in shear flow", "shear_flow"),
