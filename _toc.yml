@@ -3,14 +3,20 @@
 format: jb-book
 root: book/index
 parts:
+  - caption: The method
+    chapters:
+      - file: book/reduction_principle
   - caption: Quadratic drag
     chapters:
       - file: book/quadratic_drag
+      - file: book/parker_dominici
+      - file: book/hodograph
       - file: book/integral_of_motion
       - file: book/limiting_cases
   - caption: Generalizations
     chapters:
       - file: book/power_linear_drag
+      - file: book/shear_flow
   - caption: The open problem, and beyond
     chapters:
       - file: book/convergence
@@ -18,6 +24,9 @@ parts:
   - caption: Using the results
     chapters:
       - file: book/physical_examples
+  - caption: Checking the paper
+    chapters:
+      - file: book/reproduction
   - caption: Reference
     chapters:
       - file: book/api

@@ -47,7 +47,7 @@ path (Gronwall), so these branch points are the only singularities.  There
   :math:`\dot w^2 = C + \alpha g F(w)`, :math:`F(w) = w\sqrt{1+w^2} + \operatorname{arsinh} w`,
   :math:`C = g^2/u_{x,0}^2 - \alpha g F(w_0)` (the sign in front of
   :math:`\alpha g` is printed as a minus in ``eq:parkermess``, a misprint; see
-  ``drag_series.parker``), integrated as the quadrature
+  the module :mod:`drag_series.parker`), integrated as the quadrature
   :math:`t_* = \int_{w_0}^{i} d\omega/\sqrt{C + \alpha g F(\omega)}` along the
   straight segment of the complex :math:`w`-plane;
 * :func:`velocity_pole`: the real zero :math:`t_z < 0` of :math:`\phi` (where
