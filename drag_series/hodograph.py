@@ -46,7 +46,7 @@ import sympy
 from scipy.integrate import quad
 
 from . import _validate as check
-from .quadratic import QuadraticDrag
+from .parker import _single
 
 __all__ = [
     "SYMBOLS",
@@ -137,13 +137,6 @@ def bernoulli_solution_symbolic():
 # ---------------------------------------------------------------------------
 # numerics
 # ---------------------------------------------------------------------------
-def _single(problem, who):
-    if not isinstance(problem, QuadraticDrag):
-        raise ValueError(f"{who} needs a QuadraticDrag problem, got {type(problem).__name__}")
-    if problem.batch_shape != ():
-        raise ValueError(f"{who} needs a single launch (problem.batch_shape == ()), got a "
-                         f"batch of shape {problem.batch_shape}; use problem.launches()")
-    return float(problem.ux0), float(problem.uy0), float(problem.alpha), float(problem.g)
 
 
 def slope_angle_from_state(problem, vx, vy):

@@ -93,6 +93,17 @@ class Problem:
             out[name] = float(value[i] if i is not None else value)
         return out
 
+    @property
+    def u0(self):
+        r""":math:`u_0 = \|\mathbf u_0\|`, the initial speed relative to the fluid."""
+        return np.hypot(self.ux0, self.uy0)
+
+    @property
+    def theta0(self):
+        r""":math:`\theta_0 = \operatorname{atan2}(u_{y,0}, u_{x,0})` in radians, the
+        initial angle of the relative velocity."""
+        return np.arctan2(self.uy0, self.ux0)
+
     def launch(self, i):
         """The single launch ``i`` of a batch, as a problem of the same class."""
         out = copy.copy(self)

@@ -91,16 +91,6 @@ class UniformFluidProblem(Problem):
         return cls(v0 * np.cos(rad) - Vx, v0 * np.sin(rad) - Vy, *args,
                    fluid_velocity=fluid_velocity, **kwargs)
 
-    @property
-    def u0(self):
-        r""":math:`u_0 = \|\mathbf u_0\|`."""
-        return np.hypot(self.ux0, self.uy0)
-
-    @property
-    def theta0(self):
-        r""":math:`\theta_0 = \arctan(u_{y,0}/u_{x,0})` in radians."""
-        return np.arctan2(self.uy0, self.ux0)
-
     def initial_state(self):
         """``(x0, y0, vx0, vy0)``: launch from the origin with ``v0 = u0 + V``."""
         Vx, Vy = self.fluid_velocity

@@ -217,16 +217,6 @@ class ShearFlow(Problem):
         r""":math:`u_{y,0} = v_{y,0}`."""
         return self.vy0
 
-    @property
-    def u0(self):
-        r""":math:`u_0 = \|\mathbf u_0\|`."""
-        return np.hypot(self.ux0, self.uy0)
-
-    @property
-    def theta0(self):
-        r""":math:`\theta_0 = \operatorname{atan2}(u_{y,0}, u_{x,0})` in radians."""
-        return np.arctan2(self.uy0, self.ux0)
-
     # -- the resolvent equation --------------------------------------------------------
     def _resolvent(self, vx0, vy0, y0, alpha, gamma, g, u0=None):
         return resolvent_psi(vx0 - gamma * y0, vy0, alpha, g, gamma, u0)
