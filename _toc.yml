@@ -27,6 +27,7 @@ parts:
   - caption: Checking the paper
     chapters:
       - file: book/reproduction
+      - file: book/errata
   - caption: Reference
     chapters:
       - file: book/api
