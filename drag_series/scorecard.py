@@ -34,13 +34,14 @@ class Claim:
     chapter: str = ""   # notebook stem it was recorded in
 
 
-def claim(label: str, verdict: str, how: str, text: str, checked: bool) -> Claim:
+def claim(label: str, verdict: str, how: str, text: str, checked: bool) -> None:
     """Record that the claim ``label`` was checked, with ``verdict``.
 
     ``checked`` must be the (already asserted) outcome of the check that
     supports the verdict; a ``False`` raises ``AssertionError``, so a claim can
     never be recorded for a check that failed.  Prints one line of the form
-    ``CLAIM [label] verdict (how): text``.
+    ``CLAIM [label] verdict (how): text``, and returns nothing (so that a
+    notebook cell ending in a claim shows only that line).
     """
     if verdict not in VERDICTS:
         raise ValueError(f"verdict must be one of {VERDICTS}, got {verdict!r}")
@@ -51,7 +52,6 @@ def claim(label: str, verdict: str, how: str, text: str, checked: bool) -> Claim
     if not checked:
         raise AssertionError(f"the check behind claim {label!r} failed")
     print(f"{_PREFIX} [{label}] {verdict} ({how}): {text}")
-    return Claim(label, verdict, how, text)
 
 
 def collect(book_dir) -> list[Claim]:

@@ -7,14 +7,14 @@ from drag_series import scorecard
 
 
 def test_claim_round_trip(tmp_path, capsys):
-    c = scorecard.claim("eq:Phiterms", "reproduced", "symbolic", "a0..a4 as printed", checked=True)
+    assert scorecard.claim("eq:Phiterms", "reproduced", "symbolic", "a0..a4 as printed", checked=True) is None
     line = capsys.readouterr().out.strip()
     assert line == "CLAIM [eq:Phiterms] reproduced (symbolic): a0..a4 as printed"
     nb = {"cells": [{"cell_type": "code", "outputs": [
         {"output_type": "stream", "name": "stdout", "text": ["other\n", line + "\n"]}]}]}
     (tmp_path / "chap.ipynb").write_text(json.dumps(nb))
     rows = scorecard.collect(tmp_path)
-    assert rows == [scorecard.Claim(c.label, c.verdict, c.how, c.text, "chap")]
+    assert rows == [scorecard.Claim("eq:Phiterms", "reproduced", "symbolic", "a0..a4 as printed", "chap")]
 
 
 def test_failed_check_cannot_be_recorded():
