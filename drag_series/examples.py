@@ -340,14 +340,17 @@ def approximation_trajectories(problem, n: int = 300) -> dict:
 def format_approximations(results: dict, reference: str = "reference") -> str:
     """A text table of :func:`approximation_ranges` results: time of flight,
     range, apex time and height (4 to 6 significant digits) and the relative
-    range error against ``results[reference]``."""
+    range error against ``results[reference]`` (below 1e-9, at rounding level,
+    only its decade is printed, see :func:`drag_series.scorecard.bound`)."""
+    from .scorecard import bound
     ref = results[reference].range
     lines = [f"{'':15s}{'T [s]':>10s}{'range [m]':>12s}{'t_apex [s]':>12s}"
              f"{'y_apex [m]':>12s}{'range error':>13s}"]
     for name, r in results.items():
         err = r.range / ref - 1
+        shown = f"{err:+13.2e}" if abs(err) >= 1e-9 else f"{bound(err):>13s}"
         lines.append(f"{name:15s}{r.time:10.5g}{r.range:12.6g}{r.apex_time:12.5g}"
-                     f"{r.apex_height:12.5g}{err:+13.2e}")
+                     f"{r.apex_height:12.5g}{shown}")
     return "\n".join(lines)
 
 

@@ -15,7 +15,7 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["claim", "collect", "Claim", "VERDICTS", "METHODS"]
+__all__ = ["claim", "collect", "bound", "Claim", "VERDICTS", "METHODS"]
 
 VERDICTS = ("reproduced", "corrected", "refuted", "open")
 METHODS = ("symbolic", "numerical", "symbolic+numerical")
@@ -52,6 +52,24 @@ def claim(label: str, verdict: str, how: str, text: str, checked: bool) -> None:
     if not checked:
         raise AssertionError(f"the check behind claim {label!r} failed")
     print(f"{_PREFIX} [{label}] {verdict} ({how}): {text}")
+
+
+def bound(x) -> str:
+    """``"<= 1e-13"``: the next power of ten at or above ``|x|`` (``x`` a number
+    or array; its largest magnitude is used).
+
+    For printing errors that sit at rounding level: their last digits may
+    differ between machines (vectorized ``exp``/``sin`` differ in the last
+    ulp), while the decade they fall in does not, so a stored notebook output
+    stays reproducible under strict nbval.
+    """
+    import numpy as np
+    m = float(np.max(np.abs(np.asarray(x, dtype=float))))
+    if not np.isfinite(m):
+        raise ValueError(f"x must be finite, got {x!r}")
+    if m == 0:
+        return "= 0"
+    return f"<= {10.0 ** np.ceil(np.log10(m)):.0e}"
 
 
 def collect(book_dir) -> list[Claim]:

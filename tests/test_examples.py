@@ -216,4 +216,4 @@ def test_format_approximations():
          "flat": ex.FlightNumbers(2.0, 10.5, 1.0, 3.0)}
     lines = ex.format_approximations(r).splitlines()
     assert len(lines) == 3 and "range error" in lines[0]
-    assert lines[1].split()[-1] == "+0.00e+00" and lines[2].split()[-1] == "+5.00e-02"
+    assert lines[1].split()[-2:] == ["=", "0"] and lines[2].split()[-1] == "+5.00e-02"

@@ -32,3 +32,12 @@ def test_bad_claims(kw, match):
     args.update(kw)
     with pytest.raises(ValueError, match=match):
         scorecard.claim(**args)
+
+
+def test_bound_gives_the_decade():
+    assert scorecard.bound(2.3e-13) == "<= 1e-12"
+    assert scorecard.bound([1e-14, -3e-12]) == "<= 1e-11"
+    assert scorecard.bound(1e-12) == "<= 1e-12"
+    assert scorecard.bound(0.0) == "= 0"
+    with pytest.raises(ValueError, match="finite"):
+        scorecard.bound(float("nan"))
