@@ -78,6 +78,9 @@ sphinx:
     mathjax_all_pages: book/_ext
   config:
     nb_merge_streams: true
+    # Markdown produced by cells (the scorecard's tables) is parsed as MyST,
+    # which has tables; CommonMark, the default, has none.
+    nb_render_markdown_format: myst
     # The paper's own macro (\DeclareMathOperator{\arsinh}{arsinh}).
     mathjax3_config:
       tex:
