@@ -1078,7 +1078,7 @@ def partial_sum_errors(problem, orders, t, position: bool = True):
     Phi, _ = problem.resolvent_from_state(ref.vx, ref.vy)
     out = {}
     for n in orders:
-        s = problem.series(n)
+        s = problem.series(n, beyond_radius=True)   # the point is to see them diverge
         ePhi = float(np.max(np.abs(s.Phi(t) - Phi)))
         if position:
             x, y = s.position(t)

@@ -157,10 +157,18 @@ class Problem:
         coeffs = self._resolvent(**self._symbolic_values()).coefficients(order)
         return [self._simplify(c) for c in coeffs]
 
-    def series(self, order: int) -> "PartialSum":
-        """The paper's partial sum of the resolvent, truncated after ``t**order``."""
+    def series(self, order: int, beyond_radius: bool = False) -> "PartialSum":
+        """The paper's partial sum of the resolvent, truncated after ``t**order``.
+
+        The series converges only for ``|t| < R``, the radius of convergence
+        (:func:`drag_series.convergence.radius`); evaluating the partial sum at a
+        time ``|t| >= R`` raises ``ValueError`` unless ``beyond_radius=True``
+        asks for the truncated polynomial anyway (as the paper's figures do).
+        For the motion at any time use :meth:`trajectory`.
+        """
         order = check.order(order)
-        return self._partial_sum_class(self, order, self.coefficients(order))
+        return self._partial_sum_class(self, order, self.coefficients(order),
+                                       beyond_radius=bool(beyond_radius))
 
     # -- beyond the radius: continuation by re-expansion (drag_series.continuation) --
     def trajectory(self, t, rtol: float = 1e-12, dps: int | None = None,
@@ -218,14 +226,44 @@ class PartialSum:
     a scalar or an array ``t`` and return shape ``batch + shape(t)``.
     """
 
-    def __init__(self, problem: Problem, order: int, coefficients):
+    def __init__(self, problem: Problem, order: int, coefficients, beyond_radius: bool = False):
         self.problem = problem
         self.order = order
         self.coefficients = np.asarray(coefficients, dtype=float)
+        self.beyond_radius = beyond_radius
+        self._radius = None
+
+    @property
+    def radius(self):
+        """The radius of convergence of the full series (per launch of a
+        batch), from :func:`drag_series.convergence.radius`; computed once."""
+        if self._radius is None:
+            from .convergence import radius
+            self._radius = np.asarray(radius(self.problem), dtype=float)
+        return self._radius
+
+    def _check_inside(self, t):
+        """``ValueError`` if a time lies at or beyond the radius of convergence
+        (unless the partial sum was made with ``beyond_radius=True``)."""
+        if self.beyond_radius or t.size == 0:
+            return
+        tmax = float(np.max(np.abs(t)))
+        R = self.radius
+        if np.all(tmax < R):
+            return
+        worst = float(np.min(R))
+        which = "" if R.ndim == 0 else f" of launch {int(np.argmin(R))}"
+        raise ValueError(
+            f"t = {tmax:.6g} lies at or beyond the radius of convergence R = {worst:.6g}{which} "
+            f"of the series of the resolvent, where the partial sum does not converge: use "
+            f"problem.trajectory(t) for the motion at any time, or problem.series(order, "
+            f"beyond_radius=True) to evaluate the truncated polynomial anyway")
 
     def resolvent(self, t, m: int = 0):
-        """The ``m``-th time derivative of the truncated resolvent at ``t``."""
+        """The ``m``-th time derivative of the truncated resolvent at ``t``
+        (``|t|`` below the radius of convergence, see :meth:`Problem.series`)."""
         t = check.times("t", t)
+        self._check_inside(t)
         coeffs = list(np.moveaxis(self.coefficients, -1, 0))
         if m == 0:
             return taylor.horner(coeffs, t)

@@ -327,14 +327,14 @@ class ShearFlow(Problem):
             out.append(sol.t_events[0][0])
         return np.array(out).reshape(self.batch_shape)
 
-    def series(self, order: int) -> "ShearPartialSum":
+    def series(self, order: int, beyond_radius: bool = False) -> "ShearPartialSum":
         r"""The partial sum of :math:`\Psi` truncated after :math:`t^{order}`;
         ``order >= 2`` (below that :math:`\ddot\Psi_n \equiv 0` and the velocity
         :math:`u = (\gamma g\Psi_n, -g\dot\Psi_n)/\ddot\Psi_n` is undefined)."""
         order = check.order(order)
         if order < 2:
             raise ValueError(f"order must be >= 2 for ShearFlow (Psi'' of a lower partial sum is 0), got {order}")
-        return super().series(order)
+        return super().series(order, beyond_radius=beyond_radius)
 
     def characteristic_roots(self, dps: int = 30) -> np.ndarray:
         r"""The three roots of ``eq:chareq`` with the principal square root (see

@@ -293,7 +293,7 @@ def test_pade_reaches_a_little_beyond_taylor_but_not_the_landing():
     t = np.array([0.8, 1.2])
     ref = ds.reference.solve(p, t)
     pade_vy = C.pade_state(p, t, 20, dps=40)[3]
-    taylor_vy = p.series(40).velocity(t)[1]
+    taylor_vy = p.series(40, beyond_radius=True).velocity(t)[1]
     cont_vy = p.trajectory(t)[3]
     err_pade, err_taylor = np.abs(pade_vy - ref.vy), np.abs(taylor_vy - ref.vy)
     assert err_pade[0] < 1e-6 and err_taylor[0] > 1e-5

@@ -183,3 +183,25 @@ def test_bad_order_and_dps():
         ds.QuadraticDrag.from_launch(-1.0, 30.0)
     with pytest.raises(ValueError, match="t must be finite"):
         p.series(4).velocity(np.nan)
+
+
+def test_partial_sum_refuses_times_beyond_the_radius():
+    """60 deg, v0 = 1: R = 0.7748 (the branch point t* located independently by
+    the convergence tests); a partial sum is not evaluated at |t| >= R unless
+    asked for, and then it is the plain polynomial."""
+    p = ds.QuadraticDrag.from_launch(1.0, 60.0)
+    s = p.series(10)
+    s.velocity(0.7)                                  # inside: fine
+    for bad in (0.8, [0.1, 1.2], -0.9):
+        with pytest.raises(ValueError, match="radius of convergence"):
+            s.velocity(bad)
+    with pytest.raises(ValueError, match="beyond_radius=True"):
+        s.position(1.0)
+    c = p.coefficients(10)
+    loose = p.series(10, beyond_radius=True)
+    assert loose.Phi(1.2) == pytest.approx(np.polyval(c[::-1], 1.2), rel=1e-14)
+    batch = ds.QuadraticDrag(np.array([0.5, 3.0]), np.array([0.87, 0.0]))
+    R = ds.convergence.radius(batch)
+    batch.series(8).Phi(0.99 * R.min())
+    with pytest.raises(ValueError, match=f"of launch {int(np.argmin(R))}"):
+        batch.series(8).Phi(1.01 * R.min())
