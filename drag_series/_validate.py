@@ -61,6 +61,15 @@ def dps(value):
     return int(value)
 
 
+def single_launch(problem, who: str):
+    """``problem`` itself, or ``ValueError`` if it is a batch (``who`` names the
+    function that needs one launch)."""
+    if problem.batch_shape != ():
+        raise ValueError(f"{who} needs a single launch, got a batch of shape "
+                         f"{problem.batch_shape}; loop over problem.launches()")
+    return problem
+
+
 def times(name: str, value) -> np.ndarray:
     """Times as a finite float array."""
     return real_array(name, value)

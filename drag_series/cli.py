@@ -29,6 +29,7 @@ import warnings
 
 import numpy as np
 
+from . import _validate as check
 from . import examples
 
 __all__ = ["main", "build_parser", "flight_report", "format_report", "plot_flight",
@@ -186,8 +187,7 @@ def flight_report(problem, t_max: float = MAX_FLIGHT_TIME) -> dict:
     (e.g. in an updraft that nearly balances the terminal velocity).
     """
     from . import convergence
-    if problem.batch_shape != ():
-        raise ValueError("flight_report takes a single launch")
+    check.single_launch(problem, "flight_report")
     vx0, vy0 = (float(np.asarray(c)) for c in problem.initial_state()[2:])
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)   # no landing: NaN, reported below

@@ -879,8 +879,7 @@ def pade_state(problem, t, degree: int, dps: int = 30):
     Single launches only.  Returns float64 arrays ``(x, y, vx, vy)`` of
     ``shape(t)``.
     """
-    if problem.batch_shape != ():
-        raise ValueError("pade_state takes a single launch; use problem.launches()")
+    check.single_launch(problem, "pade_state")
     degree = check.order(degree)
     if degree < 1:
         raise ValueError(f"degree must be an integer >= 1, got {degree!r}")

@@ -77,6 +77,7 @@ from scipy.integrate import solve_ivp
 
 from . import _validate as check
 from . import taylor
+from .parker import parker_F
 
 __all__ = [
     "Estimate",
@@ -130,13 +131,6 @@ class Estimate:
 # ---------------------------------------------------------------------------
 # helpers
 # ---------------------------------------------------------------------------
-def _single(problem, who):
-    if problem.batch_shape != ():
-        raise ValueError(f"{who} needs a single launch, got a batch of shape "
-                         f"{problem.batch_shape}; loop over problem.launches()")
-    return problem
-
-
 def _quadratic(problem, who):
     """Check that ``problem`` is a QuadraticDrag with ``alpha > 0``; return it."""
     from .quadratic import QuadraticDrag
@@ -172,7 +166,7 @@ def _check_coefficients(a, minimum, who):
 def series_coefficients(problem, order: int = 400, dps: int = 60) -> list:
     """Coefficients ``0..order`` of the resolvent series of a single launch
     (``problem.coefficients(order, dps)``; mpmath numbers for ``dps`` given)."""
-    _single(problem, "series_coefficients")
+    check.single_launch(problem, "series_coefficients")
     return list(problem.coefficients(order, dps=dps))
 
 
@@ -180,7 +174,7 @@ def velocity_coefficients(problem, order: int = 200, dps: int = 60) -> list:
     r"""Taylor coefficients of :math:`u_x = u_{x,0}/\phi` (``eq:basicproblemxcompform``)
     by series division in the engine: the plain power series of the velocity,
     as opposed to the paper's ratio of series ``eq:u_x-terms``."""
-    _single(problem, "velocity_coefficients")
+    check.single_launch(problem, "velocity_coefficients")
     from .shear import ShearFlow
     if isinstance(problem, ShearFlow):
         raise ValueError("velocity_coefficients needs a resolvent Phi with u_x = ux0/phi "
@@ -540,28 +534,24 @@ def _path_nodes(d, panels):
     return np.concatenate([lamA, lamB]), np.concatenate([wA, wB])
 
 
-def _F_np(w):
-    return w * np.sqrt(1 + w * w) + np.arcsinh(w)
-
-
 def _start_distance(w0, C, alpha, g):
     """Distance, in lambda, from the start of the straight path to the nearest
     zero of C + alpha g F (linearised at w0)."""
     s0 = np.sqrt(1 + w0 * w0)
-    return np.abs((C + alpha * g * _F_np(w0)) / (2 * alpha * g * s0)) / np.abs(1j - w0)
+    return np.abs((C + alpha * g * parker_F(w0)) / (2 * alpha * g * s0)) / np.abs(1j - w0)
 
 
 def _parker_float(ux0, uy0, alpha, g, panels):
     r"""float64 straight-path quadrature, vectorised over launches; the branch
     of sqrt(C + alpha g F) is continued node by node."""
     w0 = -uy0 / ux0
-    C = (g / ux0) ** 2 - alpha * g * _F_np(w0)
+    C = (g / ux0) ** 2 - alpha * g * parker_F(w0)
     lam, wts = _path_nodes(_start_distance(w0, C, alpha, g), panels)
     total = np.zeros(np.shape(w0), complex)
     prev = (g / ux0).astype(complex)
     for lk, wk in zip(lam, wts):
         om = w0 + lk * (1j - w0)
-        p = np.sqrt(C + alpha * g * _F_np(om))
+        p = np.sqrt(C + alpha * g * parker_F(om))
         p = np.where((p * np.conj(prev)).real < 0, -p, p)
         total = total + wk * (1j - w0) / p
         prev = p
@@ -634,7 +624,7 @@ def parker_singularity(problem, dps: int | None = None, panels: int = 16):
     if dps is None:
         t = _parker_float(ux0, uy0, alpha, g, panels)
         return t if t.ndim else complex(t)
-    _single(problem, "parker_singularity with dps")
+    check.single_launch(problem, "parker_singularity with dps")
     with mpmath.workdps(dps):
         return _parker_mp(float(ux0), float(uy0), alpha, g, panels)
 
@@ -661,8 +651,8 @@ def velocity_pole(problem, dps: int | None = None):
     ux0, uy0, alpha, g = _parker_data(problem)
     if dps is None:
         w0 = -uy0 / ux0
-        C = (g / ux0) ** 2 - alpha * g * _F_np(w0)
-        F = lambda w: C + alpha * g * _F_np(w)
+        C = (g / ux0) ** 2 - alpha * g * parker_F(w0)
+        F = lambda w: C + alpha * g * parker_F(w)
         lo = w0 - 1.0
         for _ in range(200):
             bad = F(lo) > 0
@@ -682,7 +672,7 @@ def velocity_pole(problem, dps: int | None = None):
             val = np.sqrt(np.maximum(F(om), 0.0))
             total = total + wt * 2 * (w0 - wz) * n / np.where(val > 0, val, np.inf)
         return -total if np.ndim(total) else float(-total)
-    _single(problem, "velocity_pole with dps")
+    check.single_launch(problem, "velocity_pole with dps")
     with mpmath.workdps(dps):
         ux0, uy0, alpha, g = (mpmath.mpf(float(v)) for v in (ux0, uy0, alpha, g))
         w0 = -uy0 / ux0
@@ -761,7 +751,7 @@ def continue_resolvent(problem, t, dps: int = 30, order: int = 30):
     (mpmath numbers).
     """
     _quadratic(problem, "continue_resolvent")
-    _single(problem, "continue_resolvent")
+    check.single_launch(problem, "continue_resolvent")
     dps = check.dps(dps)
     order = check.order(order)
     if order < 4:
@@ -826,7 +816,7 @@ def continued_singularity(problem, guess=None, dps: int = 30, fraction: float = 
     Returns the mpmath complex :math:`t_*` (``Im >= 0`` for the default guess).
     """
     _quadratic(problem, "continued_singularity")
-    _single(problem, "continued_singularity")
+    check.single_launch(problem, "continued_singularity")
     if not (0 < fraction < 1):
         raise ValueError(f"fraction must lie in (0, 1), got {fraction!r}")
     dps = check.dps(dps)
@@ -909,7 +899,7 @@ def original_singularity(problem, guess, rtol: float = 1e-12, atol: float = 1e-1
     the cut (negative real :math:`S`) along the path raises ``ValueError``.
     Returns a complex.
     """
-    _single(problem, "original_singularity")
+    check.single_launch(problem, "original_singularity")
     x0 = np.array([complex(np.asarray(c)) for c in problem.initial_state()])
 
     def state_at(t1):
@@ -1071,7 +1061,7 @@ def partial_sum_errors(problem, orders, t, position: bool = True):
     :math:`\Phi` recovered from the reference velocities
     (``problem.resolvent_from_state``); the position errors are ``nan`` with
     ``position=False`` (they need a quadrature of the velocity).  Single launch."""
-    _single(problem, "partial_sum_errors")
+    check.single_launch(problem, "partial_sum_errors")
     t = check.times("t", t)
     from . import reference
     ref = reference.solve(problem, t)

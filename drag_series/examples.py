@@ -148,11 +148,7 @@ def launch(speed, angle_deg, terminal_velocity=None, *, mass=None, diameter=None
     if np.shape(wind) != (2,):
         raise ValueError(f"wind must be a pair (Vx, Vy) in m/s, got {wind!r}")
     wind = (check.real_scalar("wind[0]", wind[0]), check.real_scalar("wind[1]", wind[1]))
-    ux0 = speed * np.cos(np.deg2rad(angle)) - wind[0]
-    if not ux0 > 0:
-        raise ValueError(f"the horizontal velocity relative to the air, "
-                         f"ux0 = speed*cos(angle) - wind[0], must be > 0 (eq:initcond_ux), "
-                         f"got ux0 = {ux0:.6g} m/s")
+    # from_launch checks ux0 = speed*cos(angle) - wind[0] > 0 (eq:initcond_ux)
     return QuadraticDrag.from_launch(speed, angle, alpha=alpha, g=g, fluid_velocity=wind)
 
 
@@ -171,8 +167,7 @@ class FlightNumbers:
 
 
 def _launch_velocity(problem):
-    if problem.batch_shape != ():
-        raise ValueError("a single launch is needed here; use problem.launches()")
+    check.single_launch(problem, "this function")
     x0, y0, vx0, vy0 = (float(np.asarray(c)) for c in problem.initial_state())
     if x0 != 0 or y0 != 0:
         raise ValueError(f"a launch from the origin is needed, got ({x0}, {y0})")
@@ -409,8 +404,7 @@ def backward_blowup_time(problem, speed=1e12, t_min=-1e3) -> float:
     reached after ``t_min``.
     """
     from scipy.integrate import solve_ivp
-    if problem.batch_shape != ():
-        raise ValueError("backward_blowup_time takes a single launch")
+    check.single_launch(problem, "backward_blowup_time")
     speed = check.positive("speed", speed, scalar=True)
     t_min = check.real_scalar("t_min", t_min)
     if not t_min < 0:

@@ -46,7 +46,7 @@ import sympy
 from scipy.integrate import quad
 
 from . import _validate as check
-from .parker import _single
+from .parker import _single, parker_F
 
 __all__ = [
     "SYMBOLS",
@@ -149,9 +149,7 @@ def slope_angle_from_state(problem, vx, vy):
 def G(theta):
     r""":math:`G(\theta) = \sec\theta\tan\theta + \operatorname{arsinh}(\tan\theta)
     = 2\int_0^\theta\sec^3`, odd and increasing on :math:`(-\pi/2, \pi/2)`."""
-    theta = np.asarray(theta, dtype=float)
-    tan = np.tan(theta)
-    return tan / np.cos(theta) + np.arcsinh(tan)
+    return parker_F(np.tan(np.asarray(theta, dtype=float)))
 
 
 def _theta(problem, theta, who):

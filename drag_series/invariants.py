@@ -46,6 +46,7 @@ import numpy as np
 import sympy
 
 from . import _validate as check
+from .parker import parker_F
 from .problem import _expand
 from .quadratic import SYMBOLS as _QSYMBOLS
 
@@ -69,8 +70,9 @@ SYMBOLS = {
 
 
 def _F(s, a):
-    r""":math:`F(s) = s\sqrt{a^2+s^2} + a^2\operatorname{arsinh}(s/a)`, with :math:`F' = 2\sqrt{a^2+s^2}`."""
-    return s * np.hypot(a, s) + a * a * np.arcsinh(s / a)
+    r""":math:`F(s) = s\sqrt{a^2+s^2} + a^2\operatorname{arsinh}(s/a) = a^2 F_P(s/a)`
+    with Parker's :math:`F_P` (:func:`drag_series.parker.parker_F`); :math:`F' = 2\sqrt{a^2+s^2}`."""
+    return a * a * parker_F(s / a)
 
 
 def _F_symbolic(s, a):
@@ -134,8 +136,7 @@ def xi(theta):
     theta = check.real_array("theta", theta)
     if not np.all(np.abs(theta) < np.pi / 2):
         raise ValueError(f"theta must satisfy |theta| < pi/2 (a slope angle), got {theta!r}")
-    tan = np.tan(theta)
-    return 0.5 * (tan / np.cos(theta) + np.arcsinh(tan))
+    return 0.5 * parker_F(np.tan(theta))
 
 
 def didion(problem, u, theta):

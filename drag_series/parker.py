@@ -64,15 +64,17 @@ __all__ = [
 def _single(problem, who):
     if not isinstance(problem, QuadraticDrag):
         raise ValueError(f"{who} needs a QuadraticDrag problem, got {type(problem).__name__}")
-    if problem.batch_shape != ():
-        raise ValueError(f"{who} needs a single launch (problem.batch_shape == ()), got a "
-                         f"batch of shape {problem.batch_shape}; use problem.launches()")
+    check.single_launch(problem, who)
     return float(problem.ux0), float(problem.uy0), float(problem.alpha), float(problem.g)
 
 
 def parker_F(w):
-    r""":math:`F(w) = w\sqrt{1+w^2} + \operatorname{arsinh} w` (the bracket of ``eq:parkermess``)."""
-    w = np.asarray(w, dtype=float)
+    r""":math:`F(w) = w\sqrt{1+w^2} + \operatorname{arsinh} w` (the bracket of ``eq:parkermess``),
+    with :math:`F' = 2\sqrt{1+w^2}`; real or complex ``w`` (principal branches).
+    The same function gives Didion's :math:`\xi(\theta) = F(\tan\theta)/2` and the
+    hodograph's :math:`G(\theta) = F(\tan\theta)`."""
+    w = np.asarray(w)
+    w = w.astype(complex if np.iscomplexobj(w) else float)
     return w * np.sqrt(1.0 + w * w) + np.arcsinh(w)
 
 

@@ -289,8 +289,7 @@ class ShearFlow(Problem):
         :math:`\frac{d}{dt}\ln\phi = \alpha\|\mathbf v - \mathbf V\|`, for a single
         launch.  Returns ``(y, vx, vy, log_phi)`` at the times ``t`` (1-D,
         non-decreasing, ``>= 0``), an independent route to :math:`\phi`."""
-        if self.batch_shape != ():
-            raise ValueError("solve_with_phi takes a single launch; use launches()")
+        check.single_launch(self, "solve_with_phi")
         t = check.times("t", t)
         if t.ndim != 1 or np.any(t < 0) or np.any(np.diff(t) < 0):
             raise ValueError("t must be a 1-D non-decreasing array of times >= 0")
@@ -309,23 +308,12 @@ class ShearFlow(Problem):
         return sol.y[1], sol.y[2], sol.y[3], sol.y[4]
 
     def wall_time(self, t_max: float = 100.0, rtol: float = 1e-12, atol: float = 1e-14):
-        """Time at which the particle reaches the wall ``y = 0`` (DOP853 event
-        location on the original equations); array of batch shape.  Raises
-        ``ValueError`` if it has not reached the wall by ``t_max``."""
-        if not (t_max > 0):
-            raise ValueError(f"t_max must be > 0, got {t_max!r}")
-        out = []
-        for p in self.launches():
-            def hit(_, s):
-                return s[1]
-            hit.terminal, hit.direction = True, -1
-            s0 = [float(np.asarray(c)) for c in p.initial_state()]
-            sol = solve_ivp(lambda t, s: p.equations_of_motion(t, s), (0.0, t_max), s0,
-                            method="DOP853", rtol=rtol, atol=atol, events=hit)
-            if not sol.t_events[0].size:
-                raise ValueError(f"the particle does not reach the wall before t_max = {t_max}")
-            out.append(sol.t_events[0][0])
-        return np.array(out).reshape(self.batch_shape)
+        """Time at which the particle reaches the wall ``y = 0``: the landing of
+        :func:`drag_series.reference.flight_events` (DOP853 event location on the
+        original equations); array of batch shape.  Raises ``ValueError`` if it
+        has not reached the wall by ``t_max``."""
+        from .reference import flight_events
+        return flight_events(self, t_max=t_max, rtol=rtol, atol=atol).time
 
     def series(self, order: int, beyond_radius: bool = False) -> "ShearPartialSum":
         r"""The partial sum of :math:`\Psi` truncated after :math:`t^{order}`;
