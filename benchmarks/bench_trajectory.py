@@ -32,9 +32,16 @@ import sys
 import time
 from pathlib import Path
 
-import mpmath
-import numpy as np
-from scipy.integrate import solve_ivp
+# One core for every contender: heyoka's batch mode and scipy's DOP853 run on one
+# thread, and numpy's BLAS would otherwise start a second thread for the small
+# matrix product of each step of this package, which gains no wall time here and
+# doubles the CPU time.  Must be set before numpy is imported; override with
+# OPENBLAS_NUM_THREADS=2 python benchmarks/bench_trajectory.py.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import mpmath  # noqa: E402
+import numpy as np  # noqa: E402
+from scipy.integrate import solve_ivp  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import drag_series as ds  # noqa: E402
@@ -140,6 +147,8 @@ def main(argv=None):
                     help="launches integrated by DOP853 (default 200)")
     ap.add_argument("--mp-repeat", type=int, default=2, help="repetitions at 30 digits")
     ap.add_argument("--no-mp", action="store_true", help="skip the 30-digit comparison")
+    ap.add_argument("--accuracy", type=int, default=40,
+                    help="launches checked against 30-digit solutions (default 40)")
     args = ap.parse_args(argv)
 
     problem = launches(args.grid)
@@ -147,7 +156,8 @@ def main(argv=None):
     vx0, vy0 = problem.ux0, problem.uy0
     sub = np.linspace(0, M - 1, min(args.subsample, M)).round().astype(int)
     print(f"{M} launches to t = {T_END}, rtol = {RTOL:g}; load average "
-          f"{os.getloadavg()[0]:.2f} on {os.cpu_count()} CPUs")
+          f"{os.getloadavg()[0]:.2f} on {os.cpu_count()} CPUs; "
+          f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}")
     print(f"  {'per trajectory [us]':<34s} {'min':>10s} {'median':>9s} {'max':>9s}"
           f" {'cpu min':>9s}  notes")
 
@@ -174,7 +184,23 @@ def main(argv=None):
             results[B] = row(f"heyoka taylor_adaptive_batch({B})", wall, cpu, M,
                              f"compile {compile_time:.2f} s (excluded)")
             results[f"dev{B}"] = deviation(hy_out[:, sub], ref)
+            results[f"out{B}"] = hy_out
             results[f"ours_vs{B}"] = deviation(ours, hy_out)
+
+    # accuracy: every contender against 30-digit solutions on a smaller subsample
+    acc = sub[:: max(1, sub.size // args.accuracy)]
+    exact = np.empty((4, acc.size))
+    with mpmath.workdps(30):
+        for j, i in enumerate(acc):
+            one = problem.launch(int(i))
+            exact[:, j] = [float(c) for c in one.trajectory(T_END, rtol=1e-25, dps=30)]
+    where = np.searchsorted(sub, acc)
+    print(f"accuracy at t = 1.5 against 30-digit solutions ({acc.size} launches; the package's "
+          f"dps=30 path, checked against mpmath odefun in the tests), max over x, y, vx, vy:")
+    print(f"  drag_series {deviation(ours[:, acc], exact):.1e}   "
+          f"DOP853 {deviation(ref[:, where], exact):.1e}" +
+          "".join(f"   heyoka({B}) {deviation(results[f'out{B}'][:, acc], exact):.1e}"
+                  for B in (4, 8) if B in results))
 
     print("agreement (max |a - b| / max(1, |b|) over x, y, vx, vy at t = 1.5):")
     print(f"  drag_series vs DOP853 (subsample): {dev_ours:.1e}")

@@ -23,6 +23,19 @@ Series of one step
     (``eq:basicproblemxcompform``, ``eq:basicproblemycompform``),
     :math:`v = u + V`, and the position by term-wise integration
     :math:`x = x_k + \int_0^\tau v_x`, :math:`y = y_k + \int_0^\tau v_y`.
+    This is what :func:`flight`, the ``dps`` path and the problems other than
+    quadratic drag do.
+
+The float64 trajectory of quadratic drag (:class:`ResolventStepper`)
+    A step computes the resolvent's series only
+    (:func:`resolvent_coefficients`, one square root per order); the velocity
+    anywhere in the step is the paper's *ratio* of two polynomials (no Taylor
+    division), and the displacement is the Gauss-Legendre quadrature of that
+    ratio, all node values coming from one matrix product.  This does a third
+    of the work per order of the state series, so the default order is
+    higher (:func:`resolvent_order`: 20 at ``rtol = 1e-12``, against 15) and
+    the steps longer.  Launches run through a work queue of :data:`CHUNK`
+    lanes: a lane whose launch is done takes the next one.
 
 Step size (from the last two coefficients)
     For every group of series :math:`G` that is evaluated (position
@@ -37,13 +50,16 @@ Step size (from the last two coefficients)
     gives :func:`step_size`.  The order is Jorba & Zou's
     :math:`N = \lceil -\ln\varepsilon/2 + 1\rceil` (:func:`default_order`):
     15 for :math:`\varepsilon = 10^{-12}`, 30 for :math:`10^{-25}`.
+    :class:`ResolventStepper` bounds the relative error of the velocity's
+    denominator :math:`\dot\omega` instead (:meth:`ResolventStepper.step_size`).
 
 Batch
     ``M`` launches (arrays of shape ``(M,)``) are integrated in one vectorized
     pass: every launch has its own step sizes, all launches take their
     :math:`k`-th step together, and a launch leaves the pass when it is done.
-    For :class:`~drag_series.quadratic.QuadraticDrag` the coefficients of a step
-    come from a vectorized kernel (:func:`quadratic_state_coefficients`) that
+    For :class:`~drag_series.quadratic.QuadraticDrag` in :func:`flight` the
+    coefficients of a step come from a vectorized kernel
+    (:func:`quadratic_state_coefficients`) that
     runs the engine's recurrences (:func:`drag_series.taylor.mul_coefficient`,
     ``sqrt_coefficient``, ``div_coefficient``) on 2-D arrays of shape
     ``(order+1, M)``, with the inner sum :math:`\sum_k a_k b_{n-k}` as one
@@ -60,6 +76,7 @@ Precision
 """
 from __future__ import annotations
 
+import functools
 import math
 import warnings
 from dataclasses import dataclass
@@ -78,6 +95,10 @@ __all__ = [
     "step_size",
     "dot_rows",
     "quadratic_state_coefficients",
+    "resolvent_coefficients",
+    "ResolventStepper",
+    "quadrature_nodes",
+    "resolvent_order",
     "state_coefficients",
     "pade_state",
     "step_times",
@@ -88,9 +109,12 @@ __all__ = [
 
 #: safety factor on the step size of :func:`step_size`
 SAFETY = 0.9
-#: launches per vectorized block of the float64 path (keeps the coefficient
-#: arrays of a block in the CPU cache; measured best between 1000 and 5000)
+#: launches per vectorized block of the float64 path, and the width of the
+#: work queue of :class:`ResolventStepper` (keeps the coefficient arrays of a
+#: block in the CPU cache; measured best between 1000 and 5000)
 CHUNK = 4096
+_TINY = np.finfo(float).tiny
+_LOG_SAFETY = math.log(SAFETY)
 #: components of the state, in this order
 STATE = ("x", "y", "vx", "vy")
 _MAX_STEPS = 100_000
@@ -122,9 +146,28 @@ def default_order(rtol: float) -> int:
     return int(math.ceil(-math.log(rtol) / 2 + 1))
 
 
-def _check_order(order, rtol):
+def resolvent_order(rtol: float) -> int:
+    r"""Default order :math:`N = \lceil 0.72\,\ln(1/\varepsilon)\rceil` of the
+    :class:`ResolventStepper` (20 for :math:`\varepsilon = 10^{-12}`).
+
+    Its step costs :math:`\approx N^2/2` multiply-adds per launch for the
+    series plus terms linear in :math:`N` (node evaluation, step control), so
+    the optimum lies above Jorba & Zou's :math:`-\ln\varepsilon/2` (which
+    assumes a cost :math:`\propto N^2` only).  The factor is the measured
+    optimum of ``benchmarks/bench_trajectory.py`` (times within 3 % for
+    :math:`N = 18..22` at :math:`\varepsilon = 10^{-12}`)."""
+    rtol = _check_rtol(rtol, 10 ** 6)
+    return max(4, int(math.ceil(0.72 * -math.log(rtol))))
+
+
+def _uses_resolvent_stepper(problem, dps) -> bool:
+    from .quadratic import QuadraticDrag
+    return dps is None and type(problem) is QuadraticDrag
+
+
+def _check_order(order, rtol, resolvent: bool = False):
     if order is None:
-        return default_order(rtol)
+        return resolvent_order(rtol) if resolvent else default_order(rtol)
     order = check.order(order)
     if order < 4:
         raise ValueError(f"order must be an integer >= 4 (the step size uses the "
@@ -445,6 +488,8 @@ def _march(launches, t_end, order, rtol, on_step):
 
 
 def _trajectory_float(problem, T, rtol, order):
+    if _uses_resolvent_stepper(problem, None):
+        return _trajectory_resolvent(problem, T, rtol, order)
     launches = _Launches(problem)
     M, K = launches.M, T.size
     out = np.empty((4, M, K))
@@ -467,6 +512,323 @@ def _trajectory_float(problem, T, rtol, order):
         return None
 
     _march(launches, T[-1], order, rtol, on_step)
+    return out
+
+
+# ---------------------------------------------------------------------------
+# the float64 path of quadratic drag: the resolvent's series only
+# ---------------------------------------------------------------------------
+try:   # numpy's C einsum without the Python-level argument parsing (same result)
+    from numpy._core.multiarray import c_einsum as _einsum
+except ImportError:  # pragma: no cover - other numpy layouts
+    _einsum = np.einsum
+
+
+def resolvent_coefficients(ux0, uy0, alpha: float, g: float, order: int, work=None):
+    r"""Taylor coefficients of the paper's resolvent for a batch, normalised.
+
+    For the launches :math:`\mathbf u_0 = (u_{x,0}, u_{y,0})` (float64 arrays of
+    shape ``(M,)``, :math:`u_{x,0} > 0`; ``alpha``, ``g`` scalars) returns
+    ``(W, s0)``: ``s0`` is :math:`s_0 = \|\mathbf u_0\|` and ``W`` (shape
+    ``(order+2, M)``) holds the coefficients :math:`\omega_0..\omega_{N+1}` of
+
+    .. math::
+        \omega(t) = \frac{u_{y,0} - g\Phi(t)}{s_0},\qquad
+        \ddot\omega = -\alpha g\,\sigma,\qquad
+        \sigma = \sqrt{\beta^2 + \omega^2},\quad \beta = u_{x,0}/s_0,
+
+    i.e. the paper's ``eq:basicproblemreducephi``,
+    :math:`\ddot\Phi = \alpha\sqrt{u_{x,0}^2 + (u_{y,0}-g\Phi)^2}`, in units of
+    :math:`s_0` (so that :math:`\sigma_0 = 1` and no coefficient needs a
+    division).  The recurrences are those of the engine
+    (:func:`~drag_series.taylor.mul_coefficient`, ``sqrt_coefficient``):
+    :math:`\sigma_n = \tfrac12\bigl(\sum_{k=0}^{n}\omega_k\omega_{n-k}
+    - \sum_{k=1}^{n-1}\sigma_k\sigma_{n-k}\bigr)`, each symmetric sum over half
+    its terms, and :math:`\omega_{n+2} = -\alpha g\,\sigma_n/((n+1)(n+2))`.
+    Each sum is one ``einsum`` over the batch.  ``work`` (optional): three
+    arrays of shapes ``(order+2, >= M)``, ``(order+1, >= M)`` and
+    ``((order+1)//2, >= M)`` to write into (the returned ``W`` is then a view
+    of the first).  The velocity is the paper's
+    ratio (``eq:basicproblemxcompform``, ``eq:basicproblemycompform``) with
+    :math:`\phi = \dot\Phi = -s_0\dot\omega/g`:
+    :math:`u_x = -g\beta/\dot\omega`, :math:`u_y = -g\,\omega/\dot\omega`.
+    """
+    N = order
+    ux0 = np.asarray(ux0, dtype=float)
+    uy0 = np.asarray(uy0, dtype=float)
+    m = ux0.shape[0]
+    top = (N - 1) // 2                  # the largest middle index n/2 used below
+    if work is None:
+        W, S, D = np.empty((N + 2, m)), np.empty((N + 1, m)), np.empty((top + 1, m))
+    else:
+        W, S, D = (a[:, :m] for a in work)
+    tmp = S[N]
+    s0 = np.hypot(ux0, uy0)
+    inv = 1.0 / s0
+    mul, sub, add = np.multiply, np.subtract, np.add
+    mul(uy0, inv, out=W[0])
+    mul(inv, -g, out=W[1])
+    S[0] = 1.0
+    ag = -alpha * g
+    W[2] = 0.5 * ag
+    for n in range(1, N):
+        # sigma_n: the pairs (k, n-k) with k < n/2 once each (the sums are
+        # symmetric, hence no factor 1/2), the middle (w_m^2 - s_m^2)/2 from D
+        sn = S[n]
+        half = (n - 1) // 2
+        _einsum("km,km->m", W[0:half + 1], W[n - half:n + 1][::-1], out=sn)
+        if half:
+            _einsum("km,km->m", S[1:half + 1], S[n - half:n][::-1], out=tmp)
+            sub(sn, tmp, out=sn)
+        if n % 2 == 0:
+            add(sn, D[n // 2], out=sn)
+        if n <= top:
+            d = D[n]
+            mul(W[n], W[n], out=d)
+            mul(sn, sn, out=tmp)
+            sub(d, tmp, out=d)
+            mul(d, 0.5, out=d)
+        mul(sn, ag / ((n + 1) * (n + 2)), out=W[n + 2])
+    return W, s0
+
+
+@functools.lru_cache(maxsize=None)
+def _gauss_legendre(K: int):
+    """Gauss-Legendre nodes and weights on [0, 1]."""
+    x, w = np.polynomial.legendre.leggauss(K)
+    return (x + 1) / 2, w / 2
+
+
+def quadrature_nodes(order: int) -> int:
+    r"""Number :math:`K = \lceil N/2\rceil` of Gauss-Legendre nodes per step for
+    the position integrals of the order-``N`` step of :class:`ResolventStepper`.
+
+    The rule is exact for polynomials of degree :math:`2K-1 \ge N-1`; on the
+    integrand :math:`1/\dot\omega`, analytic in the disk of radius
+    :math:`R > h/\varepsilon^{1/N}` about the start, its error is of the order
+    of :math:`(h/R)^{2K} \lesssim \varepsilon` times the (small) Gauss
+    constant.  Measured against 30-digit solutions (``N = 15..24``, the
+    tests): below :math:`10^{-13}` of the state over whole trajectories; in
+    development, two to four nodes fewer gave :math:`10^{-12}` to
+    :math:`4\cdot10^{-11}` (``N = 20..28``)."""
+    return (order + 1) // 2
+
+
+class ResolventStepper:
+    r"""One step of quadratic drag from the resolvent's series alone (float64).
+
+    The step about :math:`t_k` computes only :math:`\omega` (the resolvent,
+    :func:`resolvent_coefficients`); the velocity at any :math:`\tau` in the
+    step is the paper's ratio of series, and the displacement is the
+    Gauss-Legendre quadrature of that ratio on :math:`[0, \tau]` with
+    :func:`quadrature_nodes` nodes,
+
+    .. math::
+        \Delta x = \int_0^\tau \Bigl(V_x - \frac{g\beta}{\dot\omega}\Bigr),\qquad
+        \Delta y = \int_0^\tau \Bigl(V_y - \frac{g\,\omega}{\dot\omega}\Bigr),
+
+    where all values of :math:`\omega, \dot\omega` at the nodes and at
+    :math:`\tau` come from one matrix product of the scaled coefficients
+    :math:`\omega_n\tau^n` with a fixed matrix of node powers.  Compared with
+    the series of the whole state (:func:`quadratic_state_coefficients`) this
+    saves the two Taylor divisions :math:`u = (\cdot)/\phi`, two thirds of the
+    work per order, so that a higher order (more digits per step, larger
+    steps) pays.
+
+    Step size: the velocity's denominator :math:`\dot\omega` must be accurate
+    to ``rtol`` relative (then so are :math:`u_x`, :math:`u_y` and the
+    displacement, because :math:`|\dot\omega|` only grows along a step), i.e.
+    for :math:`n \in \{N, N+1\}`
+    :math:`n|\omega_n| h^{n-1} \le \varepsilon|\omega_1|`, times :data:`SAFETY`.
+    """
+
+    def __init__(self, alpha: float, g: float, fluid_velocity, order: int, rtol: float):
+        self.alpha, self.g, self.order, self.rtol = float(alpha), float(g), order, rtol
+        self.Vx, self.Vy = (float(v) for v in fluid_velocity)
+        N = order
+        K = quadrature_nodes(N)
+        xi, w = _gauss_legendre(K)
+        n = np.arange(N + 2)
+        B = np.zeros((2 * K + 2, N + 2))
+        B[:K] = xi[:, None] ** n                               # omega at the nodes
+        B[K] = 1.0                                             # omega at tau
+        B[K + 1:2 * K + 1] = n * xi[:, None] ** np.maximum(n - 1, 0)   # tau * omega'
+        B[2 * K + 1] = n                                       # tau * omega'(tau)
+        self.K, self.B, self.weights = K, B, w
+        self._log_bound = (math.log(rtol) - math.log(N), math.log(rtol) - math.log(N + 1))
+
+    def workspace(self, m: int):
+        """Reusable arrays for batches of up to ``m`` lanes (no allocation per step)."""
+        N = self.order
+        self._work = (np.empty((N + 2, m)), np.empty((N + 1, m)),
+                      np.empty(((N + 1) // 2, m)), np.empty((N + 2, m)),
+                      np.empty((2 * self.K + 2, m)))
+
+    def coefficients(self, ux, uy):
+        """``(W, s0)`` of the step starting with relative velocity ``(ux, uy)``
+        (``W`` is a view of the workspace when :meth:`workspace` was called)."""
+        work = getattr(self, "_work", None)
+        if work is not None and work[0].shape[1] < ux.shape[0]:
+            work = None
+        return resolvent_coefficients(ux, uy, self.alpha, self.g, self.order,
+                                      None if work is None else work[:3])
+
+    def step_size(self, W):
+        """Per-launch step sizes (huge where the series is a polynomial, as for
+        ``alpha = 0``: the caller cuts them at the end time)."""
+        N = self.order
+        a = np.abs(W[[1, N, N + 1]])
+        np.maximum(a, _TINY, out=a)          # a vanishing coefficient sets no bound
+        np.log(a, out=a)
+        c0, c1 = self._log_bound
+        b0 = np.subtract(a[0], a[1], out=a[1])
+        b0 += c0
+        b0 *= 1.0 / (N - 1)
+        b1 = np.subtract(a[0], a[2], out=a[2])
+        b1 += c1
+        b1 *= 1.0 / N
+        np.minimum(b0, b1, out=b0)
+        b0 += _LOG_SAFETY
+        return np.exp(b0, out=b0)
+
+    def advance(self, W, s0, state, tau, out=None):
+        r"""The state ``(x, y, u_x, u_y)`` (rows of ``state``, shape ``(4, m)``;
+        relative velocity) after ``tau`` (per lane, ``0 < tau <= h``), written
+        into ``out`` (may be ``state`` itself; default a new array)."""
+        N, K, g = self.order, self.K, self.g
+        m = W.shape[1]
+        work = getattr(self, "_work", None)
+        if work is not None and work[3].shape[1] >= m:
+            H, V = work[3][:, :m], work[4][:, :m]
+        else:
+            H, V = np.empty_like(W), np.empty((2 * K + 2, m))
+        if out is None:
+            out = np.empty((4, m))
+        # H_n = omega_n tau^n: the powers of tau by doubling, then one product
+        H[0] = 1.0
+        H[1] = tau
+        k = 1                                # rows 0..k hold tau^0..tau^k
+        while k < N + 1:
+            c = min(k, N + 1 - k)
+            np.multiply(H[1:1 + c], H[k], out=H[k + 1:k + 1 + c])   # tau^(k+j) = tau^k tau^j
+            k += c
+        np.multiply(H, W, out=H)
+        np.matmul(self.B, H, out=V)
+        R = V[K + 1:]
+        np.reciprocal(R, out=R)              # 1 / (tau omega') at the nodes and at tau
+        ix = self.weights @ R[:K]
+        np.multiply(V[:K], R[:K], out=V[:K])
+        iy = self.weights @ V[:K]
+        gt = tau * -g
+        beta = np.divide(state[2], s0)
+        ix *= beta
+        ix *= gt
+        ix *= tau
+        iy *= gt
+        iy *= tau
+        if self.Vx:
+            ix += self.Vx * tau
+        if self.Vy:
+            iy += self.Vy * tau
+        np.add(state[0], ix, out=out[0])
+        np.add(state[1], iy, out=out[1])
+        gR = np.multiply(R[K], gt, out=gt)
+        np.multiply(gR, beta, out=out[2])
+        np.multiply(gR, V[K], out=out[3])
+        return out
+
+
+def _trajectory_resolvent(problem, T, rtol, order, record=None):
+    """Float64 :func:`trajectory` of a QuadraticDrag batch with the
+    :class:`ResolventStepper`; ``record(lanes, t1)`` (if given) sees every
+    step's end times."""
+    M = int(np.prod(problem.batch_shape, dtype=int)) if problem.batch_shape else 1
+    K = T.size
+    Vx, Vy = problem.fluid_velocity
+    stepper = ResolventStepper(problem.alpha, problem.g, problem.fluid_velocity, order, rtol)
+    ux_all = np.broadcast_to(np.asarray(problem.ux0, dtype=float), (M,))
+    uy_all = np.broadcast_to(np.asarray(problem.uy0, dtype=float), (M,))
+    out = np.empty((4, M, K))
+    zeros = int(np.searchsorted(T, 0.0, side="right"))
+    out[0:2, :, :zeros] = 0.0
+    out[2, :, :zeros] = (ux_all + Vx)[:, None]
+    out[3, :, :zeros] = (uy_all + Vy)[:, None]
+    if zeros == K:
+        return out
+    t_end = T[-1]
+    block = 4 * CHUNK
+    width = min(M, CHUNK)
+    stepper.workspace(width)
+    V = np.array([0.0, 0.0, Vx, Vy])[:, None]
+    start = np.zeros((4, M))
+    start[2], start[3] = ux_all, uy_all
+    # a work queue: a lane that finishes takes the next launch, so that every
+    # step runs on a full block of lanes (the step is a restart anyway)
+    lanes = np.arange(width)                 # the launch in each lane
+    pool = width                             # the next launch to start
+    S = start[:, :width].copy()              # x, y, u_x, u_y of each lane
+    t = np.zeros(width)
+    nxt = np.full(width, zeros)              # the next sample not yet written
+    steps, max_steps = 0, _MAX_STEPS * (1 + M // width)
+    while lanes.size:
+        W, s0 = stepper.coefficients(S[2], S[3])
+        h = stepper.step_size(W)
+        remaining = t_end - t
+        last = h >= remaining
+        np.copyto(h, remaining, where=last)
+        t1 = t + h
+        np.copyto(t1, t_end, where=last)
+        if not (t1 > t).all():               # also h = NaN, and h below an ulp of t
+            i = int(np.argmin(t1 > t))
+            raise RuntimeError(f"continuation stalled for launch {lanes[i]} at t = "
+                               f"{t[i]!r} (step size {h[i]!r})")
+        if K > 1:
+            # samples inside (t, t1): the quadrature to each sample time
+            e = np.searchsorted(T, t1, side="left")
+            count = e - nxt
+            total = int(count.sum())
+            if total:
+                sel = np.nonzero(count)[0]
+                rep = np.repeat(sel, count[sel])
+                first = np.repeat(np.cumsum(count[sel]) - count[sel], count[sel])
+                j = nxt[rep] + (np.arange(total) - first)
+                for c0 in range(0, total, block):
+                    r, jj = rep[c0:c0 + block], j[c0:c0 + block]
+                    inner = stepper.advance(W[:, r], s0[r], S[:, r], T[jj] - t[r])
+                    inner += V
+                    out[:, lanes[r], jj] = inner
+        stepper.advance(W, s0, S, h, out=S)
+        t = t1
+        # the sample at the step's end, if any, is the new state
+        if K > 1:
+            hit = T[np.minimum(e, K - 1)] == t1
+            nxt = e + hit
+            i = np.nonzero(hit)[0]
+            if i.size:
+                out[:, lanes[i], e[i]] = S[:, i] + V
+        if record is not None:
+            record(lanes, t1)
+        steps += 1
+        if steps > max_steps:
+            raise RuntimeError(f"launches unfinished after {_MAX_STEPS} steps each; "
+                               f"raise the order")
+        done = np.nonzero(last)[0]
+        if done.size:
+            if K == 1:
+                out[:, lanes[done], 0] = S[:, done] + V
+            k = min(done.size, M - pool)
+            if k:                            # refill with the next launches
+                f, new = done[:k], np.arange(pool, pool + k)
+                pool += k
+                lanes[f] = new
+                S[:, f] = start[:, new]
+                t[f] = 0.0
+                if K > 1:
+                    nxt[f] = zeros
+            if k < done.size:                # the queue is empty: drop the rest
+                keep = np.ones(lanes.size, dtype=bool)
+                keep[done[k:]] = False
+                lanes, t, S, nxt = lanes[keep], t[keep], S[:, keep], nxt[keep]
     return out
 
 
@@ -744,7 +1106,8 @@ def trajectory(problem, t, rtol: float = 1e-12, dps: int | None = None,
     ``eq:u_x-terms``, ``eq:u_y-terms``, position by term-wise integration);
     every further step re-expands about the state reached (see the module
     docstring), with the step size from the last two coefficients so that the
-    local error stays below ``rtol`` (:func:`step_size`).
+    local error stays below ``rtol`` (:func:`step_size`,
+    :meth:`ResolventStepper.step_size`).
 
     Parameters
     ----------
@@ -760,18 +1123,28 @@ def trajectory(problem, t, rtol: float = 1e-12, dps: int | None = None,
         at ``dps`` digits, launch by launch; the results are then numpy object
         arrays of ``mpmath.mpf``.
     order : int or None
-        Truncation order of each step (``>= 4``); default :func:`default_order`.
+        Truncation order of each step (``>= 4``); default :func:`resolvent_order`
+        for quadratic drag in float64, else :func:`default_order`.
 
     Returns
     -------
     x, y, vx, vy : arrays of shape ``batch + shape(t)``
+
+    Notes
+    -----
+    For :class:`~drag_series.quadratic.QuadraticDrag` in float64 the steps are
+    those of :class:`ResolventStepper` (the resolvent's series, the velocity as
+    the ratio of series, the position by Gauss-Legendre quadrature; default
+    order :func:`resolvent_order`).  Its node evaluation is one BLAS matrix
+    product per step; a multithreaded BLAS gains nothing on it, so
+    ``OPENBLAS_NUM_THREADS=1`` keeps the computation on one core.
     """
     t_in = check.times("t", t)
     if np.any(t_in < 0):
         raise ValueError(f"t must be >= 0, got min(t) = {t_in.min()!r}")
     dps = check.dps(dps)
     rtol = _check_rtol(rtol, dps)
-    order = _check_order(order, rtol)
+    order = _check_order(order, rtol, _uses_resolvent_stepper(problem, dps))
     T, inverse = np.unique(t_in.ravel(), return_inverse=True)
     if T.size == 0:
         shape = problem.batch_shape + t_in.shape
@@ -848,19 +1221,22 @@ def step_times(problem, t_end: float, rtol: float = 1e-12, order: int | None = N
     Returns one array for a single launch, a list of arrays for a batch.
     """
     rtol = _check_rtol(rtol, None)
-    order = _check_order(order, rtol)
+    order = _check_order(order, rtol, _uses_resolvent_stepper(problem, None))
     t_end = check.real_scalar("t_end", t_end)
     if not t_end > 0:
         raise ValueError(f"t_end must be > 0, got {t_end!r}")
-    launches = _Launches(problem)
-    times = [[0.0] for _ in range(launches.M)]
+    M = int(np.prod(problem.batch_shape, dtype=int)) if problem.batch_shape else 1
+    times = [[0.0] for _ in range(M)]
 
-    def on_step(lanes, t0, t1, Z, start, end):
+    def record(lanes, t1):
         for lane, t in zip(lanes, t1):
             times[lane].append(float(t))
-        return None
 
-    _march(launches, t_end, order, rtol, on_step)
+    if _uses_resolvent_stepper(problem, None):
+        _trajectory_resolvent(problem, np.array([t_end]), rtol, order, record=record)
+    else:
+        _march(_Launches(problem), t_end, order, rtol,
+               lambda lanes, t0, t1, Z, start, end: record(lanes, t1))
     out = [np.array(t) for t in times]
     return out if problem.batch_shape else out[0]
 

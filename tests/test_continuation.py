@@ -356,3 +356,101 @@ def test_steps_are_shortest_at_the_apex_of_steep_launches(v0, angle):
     h = np.diff(tk)[:-1]                   # the last step is cut at t_end
     k = int(np.argmin(h))
     assert tk[k] - 0.1 < apex < tk[k + 1] + 0.1
+
+
+# ---------------------------------------------------------------------------
+# the float64 path of quadratic drag: the resolvent's series, the velocity as
+# the ratio of series, the position by Gauss-Legendre quadrature
+# ---------------------------------------------------------------------------
+def test_resolvent_coefficients_are_the_papers_resolvent():
+    """omega = (uy0 - g Phi) / s0 with Phi from the lazy engine's resolvent
+    (eq:basicproblemreducephi, taylor.sqrt and mul), launch by launch."""
+    from drag_series.quadratic import resolvent_phi
+    ux0 = np.array([0.3, 1.0, 2.5])
+    uy0 = np.array([-0.7, 0.4, 2.0])
+    alpha, g, N = 1.3, 0.8, 18
+    W, s0 = C.resolvent_coefficients(ux0, uy0, alpha, g, N)
+    assert W.shape == (N + 2, 3)
+    np.testing.assert_allclose(s0, np.hypot(ux0, uy0), rtol=1e-15)
+    for i in range(3):
+        Phi = np.array(resolvent_phi(ux0[i], uy0[i], alpha, g).coefficients(N + 1), dtype=float)
+        want = -g * Phi
+        want[0] += uy0[i]
+        want /= np.hypot(ux0[i], uy0[i])
+        # summation orders differ (half sums vs the engine's loop): rounding only
+        np.testing.assert_allclose(W[:, i], want, rtol=1e-11, atol=1e-14 * np.abs(want).max())
+
+
+@pytest.mark.parametrize("v0, angle, fluid", [(1.0, 60.0, (0.0, 0.0)), (3.0, 80.0, (0.0, 0.0)),
+                                              (1.5, 45.0, (-0.5, 0.2)), (0.5, -30.0, (0.0, 0.0))])
+def test_one_resolvent_step_against_mpmath_odefun(v0, angle, fluid):
+    """One step of ResolventStepper, at a third of the step and at its end,
+    against mpmath odefun (25 digits) on the ORIGINAL equations (x, y, vx, vy):
+    the local error is a tenth of rtol or less (measured: up to 2e-14)."""
+    p = ds.QuadraticDrag.from_launch(v0, angle, alpha=1.1, g=0.9, fluid_velocity=fluid)
+    N = C.resolvent_order(1e-12)
+    st = C.ResolventStepper(p.alpha, p.g, p.fluid_velocity, N, 1e-12)
+    ux, uy = np.atleast_1d(p.ux0), np.atleast_1d(p.uy0)
+    W, s0 = st.coefficients(ux, uy)
+    h = st.step_size(W)
+    taus = np.array([h[0] / 3, h[0]])
+    state = np.array([[0.0, 0.0], [0.0, 0.0], [ux[0]] * 2, [uy[0]] * 2])
+    got = st.advance(np.repeat(W, 2, axis=1), np.repeat(s0, 2), state, taus)
+    got[2:] += np.array(fluid)[:, None]
+    ref = ds.reference.solve(p, taus, method="mpmath", dps=25)
+    want = np.array([ref.x, ref.y, ref.vx, ref.vy], dtype=float)
+    assert close(got, want, 0) < 1e-13
+
+
+LAUNCHES_30 = [(1.0, 60.0, (0.0, 0.0), 3.0), (3.0, 80.0, (0.0, 0.0), 4.0),
+               (2.0, 10.0, (0.0, 0.0), 2.0), (0.5, -30.0, (0.0, 0.0), 2.0),
+               (1.5, 45.0, (-0.5, 0.2), 3.0), (3.0, 20.0, (0.0, 0.0), 4.0)]
+
+
+@pytest.mark.parametrize("v0, angle, fluid, t_end", LAUNCHES_30)
+def test_resolvent_trajectory_against_the_30_digit_continuation(v0, angle, fluid, t_end):
+    """Samples inside steps (a quadrature to each sample time) and at step ends
+    agree with the dps=30 continuation (the full state series with Taylor
+    division, a different kernel, checked against odefun elsewhere) to 2e-13
+    (measured worst: 4e-14), also at the Jorba-Zou order 15."""
+    p = ds.QuadraticDrag.from_launch(v0, angle, fluid_velocity=fluid)
+    t = np.concatenate([np.linspace(0.0, t_end, 41), [0.0137, t_end / np.pi]])
+    with mpmath.workdps(30):
+        ref = [np.array([float(v) for v in c]) for c in p.trajectory(t, rtol=1e-25, dps=30)]
+    for order in (None, 15):
+        got = p.trajectory(t, rtol=1e-12, order=order)
+        for g_, w in zip(got, ref):
+            assert close(g_, w, 0) < 2e-13
+
+
+def test_resolvent_path_without_drag_is_the_parabola():
+    """alpha = 0: the resolvent is a polynomial (one step to the end), the
+    quadrature of a constant is exact."""
+    p = ds.QuadraticDrag(2.0, 3.0, alpha=0.0, g=9.81)
+    t = np.linspace(0.0, 1.0, 7)
+    x, y, vx, vy = p.trajectory(t)
+    np.testing.assert_allclose(x, 2.0 * t, rtol=1e-14, atol=1e-15)
+    np.testing.assert_allclose(y, 3.0 * t - 9.81 * t ** 2 / 2, rtol=1e-14, atol=1e-14)
+    np.testing.assert_allclose(vx, 2.0, rtol=1e-15)
+    np.testing.assert_allclose(vy, 3.0 - 9.81 * t, rtol=1e-14, atol=1e-14)
+
+
+def test_work_queue_refill_and_compaction(monkeypatch):
+    """A work queue of 5 lanes for 37 launches (lanes refilled as launches
+    finish, then dropped) gives the same as one block of 37 lanes."""
+    rng = np.random.default_rng(7)
+    p = ds.QuadraticDrag.from_launch(rng.uniform(0.5, 3.0, 37), rng.uniform(10.0, 80.0, 37))
+    t = np.array([0.3, 0.9, 1.5])
+    one = np.stack(p.trajectory(t))
+    monkeypatch.setattr(C, "CHUNK", 5)
+    queued = np.stack(p.trajectory(t))
+    np.testing.assert_allclose(queued, one, rtol=1e-13, atol=1e-15)   # BLAS block sizes: rounding
+    assert queued.shape == (4, 37, 3)
+
+
+def test_resolvent_order():
+    """20 at rtol 1e-12 (the measured optimum), above Jorba-Zou's 15."""
+    assert C.resolvent_order(1e-12) == 20 and C.default_order(1e-12) == 15
+    assert C.resolvent_order(1e-3) >= 4
+    with pytest.raises(ValueError):
+        C.resolvent_order(0.0)
