@@ -635,11 +635,27 @@ class ResolventStepper:
     work per order, so that a higher order (more digits per step, larger
     steps) pays.
 
-    Step size: the velocity's denominator :math:`\dot\omega` must be accurate
-    to ``rtol`` relative (then so are :math:`u_x`, :math:`u_y` and the
-    displacement, because :math:`|\dot\omega|` only grows along a step), i.e.
-    for :math:`n \in \{N, N+1\}`
-    :math:`n|\omega_n| h^{n-1} \le \varepsilon|\omega_1|`, times :data:`SAFETY`.
+    Step size, the smaller of two bounds:
+
+    * the series: the velocity's denominator :math:`\dot\omega` must be
+      accurate to ``rtol`` relative (then so are :math:`u_x`, :math:`u_y`,
+      because :math:`|\dot\omega|` only grows along a step), i.e. for
+      :math:`n \in \{N, N+1\}`
+      :math:`n|\omega_n| h^{n-1} \le \varepsilon|\omega_1|`, times
+      :data:`SAFETY`;
+    * the quadrature: the velocity, unlike the resolvent, has a pole where
+      :math:`\phi = 0`, at the backward blow-up of the speed, a time
+      :math:`d \ge \operatorname{arccot}(s_0/v_t)/\sqrt{\alpha g} \ge
+      1/(\alpha(s_0 + v_t))` before the start (from
+      :math:`-\mathrm d s/\mathrm dt \le \alpha s^2 + g` backwards;
+      :math:`v_t = \sqrt{g/\alpha}`).  Gauss-Legendre with :math:`K` nodes on
+      :math:`[0, h]` errs by :math:`\sim\rho^{-2K}` for a pole at distance
+      :math:`d` behind, :math:`(\rho+\rho^{-1})/2 = 1 + 2d/h`; requiring
+      :math:`\rho^{-2K} \le \varepsilon/100` gives :math:`h \le c_K d`
+      (:attr:`quadrature_factor`, 1.25 for :math:`\varepsilon = 10^{-12}`,
+      :math:`K = 10`).  This bound only binds for launches faster than about
+      :math:`3v_t`; without it the position of a launch at :math:`10v_t`
+      was off by :math:`4\cdot10^{-9}`, at :math:`100v_t` by :math:`10^{-3}`.
     """
 
     def __init__(self, alpha: float, g: float, fluid_velocity, order: int, rtol: float):
@@ -656,6 +672,15 @@ class ResolventStepper:
         B[2 * K + 1] = n                                       # tau * omega'(tau)
         self.K, self.B, self.weights = K, B, w
         self._log_bound = (math.log(rtol) - math.log(N), math.log(rtol) - math.log(N + 1))
+        # the quadrature bound: Gauss-Legendre with K nodes on [0, h] has an error
+        # ~ rho^(-2K) for a pole at distance d behind the start, where
+        # (rho + 1/rho)/2 = 1 + 2d/h; rho^(-2K) <= rtol/100 gives h <= c_K d
+        rho = (rtol / 100.0) ** (-1.0 / (2 * K))
+        c_K = 2.0 / ((rho + 1.0 / rho) / 2.0 - 1.0)
+        self.quadrature_factor = c_K
+        if self.alpha > 0:
+            self._v_terminal = math.sqrt(self.g / self.alpha)
+            self._quadrature_reach = c_K / self.alpha
 
     def workspace(self, m: int):
         """Reusable arrays for batches of up to ``m`` lanes (no allocation per step)."""
@@ -673,9 +698,11 @@ class ResolventStepper:
         return resolvent_coefficients(ux, uy, self.alpha, self.g, self.order,
                                       None if work is None else work[:3])
 
-    def step_size(self, W):
-        """Per-launch step sizes (huge where the series is a polynomial, as for
-        ``alpha = 0``: the caller cuts them at the end time)."""
+    def step_size(self, W, s0=None):
+        r"""Per-launch step sizes: the series bound (huge where the series is a
+        polynomial, as for ``alpha = 0``: the caller cuts it at the end time),
+        and, given the speeds ``s0``, the quadrature bound
+        :math:`h \le c_K\,d` (see the class docstring)."""
         N = self.order
         a = np.abs(W[[1, N, N + 1]])
         np.maximum(a, _TINY, out=a)          # a vanishing coefficient sets no bound
@@ -689,7 +716,13 @@ class ResolventStepper:
         b1 *= 1.0 / N
         np.minimum(b0, b1, out=b0)
         b0 += _LOG_SAFETY
-        return np.exp(b0, out=b0)
+        h = np.exp(b0, out=b0)
+        if s0 is not None and self.alpha > 0:
+            # d >= 1 / (alpha (s0 + v_t)): the backward blow-up of the speed
+            hq = np.add(s0, self._v_terminal)
+            np.divide(self._quadrature_reach, hq, out=hq)
+            np.minimum(h, hq, out=h)
+        return h
 
     def advance(self, W, s0, state, tau, out=None):
         r"""The state ``(x, y, u_x, u_y)`` (rows of ``state``, shape ``(4, m)``;
@@ -772,7 +805,7 @@ def _trajectory_resolvent(problem, T, rtol, order, record=None):
     steps, max_steps = 0, _MAX_STEPS * (1 + M // width)
     while lanes.size:
         W, s0 = stepper.coefficients(S[2], S[3])
-        h = stepper.step_size(W)
+        h = stepper.step_size(W, s0)
         remaining = t_end - t
         last = h >= remaining
         np.copyto(h, remaining, where=last)

@@ -392,7 +392,8 @@ def test_one_resolvent_step_against_mpmath_odefun(v0, angle, fluid):
     st = C.ResolventStepper(p.alpha, p.g, p.fluid_velocity, N, 1e-12)
     ux, uy = np.atleast_1d(p.ux0), np.atleast_1d(p.uy0)
     W, s0 = st.coefficients(ux, uy)
-    h = st.step_size(W)
+    h = st.step_size(W, s0)
+    assert np.all(st.step_size(W) >= h)          # the quadrature bound only shortens
     taus = np.array([h[0] / 3, h[0]])
     state = np.array([[0.0, 0.0], [0.0, 0.0], [ux[0]] * 2, [uy[0]] * 2])
     got = st.advance(np.repeat(W, 2, axis=1), np.repeat(s0, 2), state, taus)
@@ -454,3 +455,39 @@ def test_resolvent_order():
     assert C.resolvent_order(1e-3) >= 4
     with pytest.raises(ValueError):
         C.resolvent_order(0.0)
+
+
+@pytest.mark.parametrize("v0", [10.0, 30.0, 100.0])
+def test_resolvent_trajectory_of_fast_launches(v0):
+    """Launches far above the terminal speed: the velocity (a ratio) has a pole
+    at the backward blow-up of the speed, ~1/(alpha v0) before the start, which
+    the resolvent's series does not see; the quadrature bound of the step keeps
+    the position accurate (without it: 4e-9 at v0 = 10, 1e-3 at v0 = 100)."""
+    for angle in (5.0, 85.0):
+        p = ds.QuadraticDrag.from_launch(v0, angle)
+        t = np.array([0.001, 0.01, 0.05, 0.2, 1.0, 2.0])
+        with mpmath.workdps(30):
+            ref = [np.array([float(v) for v in c]) for c in p.trajectory(t, rtol=1e-25, dps=30)]
+        got = p.trajectory(t, rtol=1e-12)
+        for g_, w in zip(got, ref):
+            assert close(g_, w, 0) < 2e-13
+
+
+def test_resolvent_trajectory_random_launches():
+    """Random launches (speeds 0.01..100 v_t, angles -89..89 degrees, wind, alpha
+    and g from 0.1 to 10) at random times up to 5/sqrt(alpha g), against the
+    30-digit continuation (measured worst: 7e-14 of the largest |component|)."""
+    rng = np.random.default_rng(11)
+    for i in range(24):
+        v0, angle = 10 ** rng.uniform(-2, 2), rng.uniform(-89, 89)
+        wind = tuple(rng.uniform(-1, 1, 2)) if i % 3 == 0 else (0.0, 0.0)
+        alpha, g = 10 ** rng.uniform(-1, 1), 10 ** rng.uniform(-1, 1)
+        if v0 * np.cos(np.radians(angle)) - wind[0] <= 0:
+            continue                      # ux0 > 0 is the paper's condition
+        p = ds.QuadraticDrag.from_launch(v0, angle, alpha=alpha, g=g, fluid_velocity=wind)
+        t = np.sort(rng.uniform(0, 5.0 / np.sqrt(alpha * g), 7))
+        with mpmath.workdps(30):
+            ref = [np.array([float(v) for v in c]) for c in p.trajectory(t, rtol=1e-25, dps=30)]
+        got = p.trajectory(t, rtol=1e-12)
+        for g_, w in zip(got, ref):
+            assert np.max(np.abs(g_ - w)) / max(1.0, np.abs(w).max()) < 2e-13
