@@ -108,18 +108,23 @@ def heyoka_integrator(batch_size: int):
     return ta, time.perf_counter() - w0
 
 
-def run_heyoka(ta, vx0, vy0):
+def run_heyoka(ta, vx0, vy0, t_end=None, steps=None):
+    """All launches through heyoka's batch integrator, ``B`` at a time; with a
+    list ``steps``, the number of steps of every lane is appended to it."""
     B = ta.batch_size
     M = vx0.size
     if M % B:
         raise ValueError(f"the number of launches {M} is not a multiple of {B}")
+    t_end = T_END if t_end is None else t_end
     out = np.empty((4, M))
     zeros = np.zeros(B)
     for i in range(0, M, B):
         ta.set_time(0.0)
         ta.state[:] = [zeros, zeros, vx0[i:i + B], vy0[i:i + B]]
-        ta.propagate_until(T_END)
+        ta.propagate_until(t_end)
         out[:, i:i + B] = ta.state
+        if steps is not None:
+            steps.extend(r[3] for r in ta.propagate_res)
     return out
 
 
@@ -164,6 +169,9 @@ def main(argv=None):
     run_ours(launches(4))   # warm-up (imports, first numpy calls)
     wall, cpu, ours = timed(lambda: run_ours(problem), args.repeat)
     t_ours = row("drag_series trajectory (batch)", wall, cpu, M)
+    our_steps = np.mean([len(tk) - 1 for tk in ds.continuation.step_times(problem, T_END, RTOL)])
+    print(f"  {'':<34s} {our_steps:.1f} steps per launch, order "
+          f"{ds.continuation.resolvent_order(RTOL)}")
 
     wall, cpu, ref = timed(lambda: run_dop853(vx0[sub], vy0[sub]), args.repeat)
     t_dop = row(f"scipy DOP853 ({sub.size} launches)", wall, cpu, sub.size)
@@ -185,6 +193,12 @@ def main(argv=None):
                              f"compile {compile_time:.2f} s (excluded)")
             results[f"dev{B}"] = deviation(hy_out[:, sub], ref)
             results[f"out{B}"] = hy_out
+            # its Python loop over batches alone (t_end = 1e-9), and its steps
+            w_loop, _, _ = timed(lambda: run_heyoka(ta, vx0, vy0, t_end=1e-9), args.repeat)
+            steps = []
+            run_heyoka(ta, vx0, vy0, steps=steps)
+            print(f"  {'':<34s} loop overhead {min(w_loop) / M * 1e6:.2f} us per trajectory,"
+                  f" {np.mean(steps):.1f} steps per lane")
             results[f"ours_vs{B}"] = deviation(ours, hy_out)
 
     # accuracy: every contender against 30-digit solutions on a smaller subsample
