@@ -487,6 +487,15 @@ def _march(launches, t_end, order, rtol, on_step):
                     f"{t.min():g}); raise the order, or give flight() a t_max")
 
 
+def _sample_pairs(first, count):
+    """Lane and sample index of every (lane, sample) pair, where lane ``i``
+    owns the samples ``first[i] .. first[i] + count[i] - 1``."""
+    sel = np.nonzero(count)[0]
+    rep = np.repeat(sel, count[sel])
+    offset = np.repeat(np.cumsum(count[sel]) - count[sel], count[sel])
+    return rep, first[rep] + (np.arange(rep.size) - offset)
+
+
 def _trajectory_float(problem, T, rtol, order):
     if _uses_resolvent_stepper(problem, None):
         return _trajectory_resolvent(problem, T, rtol, order)
@@ -502,12 +511,8 @@ def _trajectory_float(problem, T, rtol, order):
         lo = np.searchsorted(T, t0, side="right")
         hi = np.searchsorted(T, t1, side="right")
         count = hi - lo
-        total = int(count.sum())
-        if total:
-            sel = np.nonzero(count)[0]
-            rep = np.repeat(sel, count[sel])
-            first = np.repeat(np.cumsum(count[sel]) - count[sel], count[sel])
-            j = lo[rep] + (np.arange(total) - first)
+        if count.any():
+            rep, j = _sample_pairs(lo, count)
             out[:, lanes[rep], j] = _evaluate(Z[:, :, rep], T[j] - t0[rep])
         return None
 
@@ -652,7 +657,7 @@ class ResolventStepper:
       :math:`[0, h]` errs by :math:`\sim\rho^{-2K}` for a pole at distance
       :math:`d` behind, :math:`(\rho+\rho^{-1})/2 = 1 + 2d/h`; requiring
       :math:`\rho^{-2K} \le \varepsilon/100` gives :math:`h \le c_K d`
-      (:attr:`quadrature_factor`, 1.25 for :math:`\varepsilon = 10^{-12}`,
+      (``quadrature_factor``, 1.25 for :math:`\varepsilon = 10^{-12}`,
       :math:`K = 10`).  This bound only binds for launches faster than about
       :math:`3v_t`; without it the position of a launch at :math:`10v_t`
       was off by :math:`4\cdot10^{-9}`, at :math:`100v_t` by :math:`10^{-3}`.
@@ -819,13 +824,9 @@ def _trajectory_resolvent(problem, T, rtol, order, record=None):
             # samples inside (t, t1): the quadrature to each sample time
             e = np.searchsorted(T, t1, side="left")
             count = e - nxt
-            total = int(count.sum())
-            if total:
-                sel = np.nonzero(count)[0]
-                rep = np.repeat(sel, count[sel])
-                first = np.repeat(np.cumsum(count[sel]) - count[sel], count[sel])
-                j = nxt[rep] + (np.arange(total) - first)
-                for c0 in range(0, total, block):
+            if count.any():
+                rep, j = _sample_pairs(nxt, count)
+                for c0 in range(0, rep.size, block):
                     r, jj = rep[c0:c0 + block], j[c0:c0 + block]
                     inner = stepper.advance(W[:, r], s0[r], S[:, r], T[jj] - t[r])
                     inner += V
