@@ -111,7 +111,7 @@ __all__ = [
 SAFETY = 0.9
 #: launches per vectorized block of the float64 path, and the width of the
 #: work queue of :class:`ResolventStepper` (keeps the coefficient arrays of a
-#: block in the CPU cache; measured best between 1000 and 5000)
+#: block in the CPU cache; measured best at 4096 of 2048 - 8192, see benchmarks/)
 CHUNK = 4096
 _TINY = np.finfo(float).tiny
 _LOG_SAFETY = math.log(SAFETY)
