@@ -44,6 +44,7 @@ import numpy as np  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 import drag_series as ds  # noqa: E402
 
 T_END = 1.5
@@ -216,6 +217,21 @@ def main(argv=None):
           "".join(f"   heyoka({B}) {deviation(results[f'out{B}'][:, acc], exact):.1e}"
                   for B in (4, 8) if B in results))
 
+    # the same algorithm compiled (benchmark-only experiment, numba_resolvent.py)
+    try:
+        import numba_resolvent
+    except ImportError:
+        numba_resolvent = None
+        print("  numba is not importable: the compiled transcription is skipped "
+              "(pip install numba)")
+    if numba_resolvent is not None:
+        numba_resolvent.trajectory_end(launches(4), T_END, RTOL)   # JIT (cached)
+        wall, cpu, nb_out = timed(lambda: numba_resolvent.trajectory_end(problem, T_END, RTOL),
+                                  args.repeat)
+        results["numba"] = row("numba transcription (experiment)", wall, cpu, M,
+                               f"vs package {deviation(nb_out, ours):.0e}, "
+                               f"vs 30 digits {deviation(nb_out[:, acc], exact):.1e}")
+
     print("agreement (max |a - b| / max(1, |b|) over x, y, vx, vy at t = 1.5):")
     print(f"  drag_series vs DOP853 (subsample): {dev_ours:.1e}")
     for B in (4, 8):
@@ -228,6 +244,9 @@ def main(argv=None):
     for B in (4, 8):
         if B in results:
             verdict(f">= 1x heyoka batch {B} (as fast)", results[B] / t_ours, 1)
+    if "numba" in results:
+        print(f"  (the compiled transcription against heyoka batch 8: "
+              f"{results[8][0] / results['numba'][0]:.2f}x wall)" if 8 in results else "")
     print(f"  agreement with DOP853 <= 1e-9: {dev_ours:.1e}  "
           f"{'MET' if dev_ours <= 1e-9 else 'MISSED'}")
 
