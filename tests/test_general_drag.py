@@ -131,36 +131,25 @@ def test_k_zero_is_linear_drag_with_alpha_plus_beta():
     dict(ux0=0.5, uy0=0.7, alpha=1.3, beta=0.4, k=0.75),
     dict(ux0=0.8, uy0=-0.3, alpha=0.7, beta=1.5, k=1.0, g=1.3),
 ])
-def test_series_against_dop853(args):
+def test_series_against_dop853(args, partial_sum_vs_dop853):
     """Inside the convergence radius (root test ~0.55..0.77 for these; t <= 0.25)
     the order-40 partial sum agrees with DOP853 on the original equations."""
     p = ds.PowerLinearDrag(**args)
     t = np.linspace(0, 0.25, 6)
-    ref = ds.reference.solve(p, t)
-    s = p.series(40)
-    vx, vy = s.velocity(t)
-    x, y = s.position(t)
-    for got, want in ((vx, ref.vx), (vy, ref.vy), (x, ref.x), (y, ref.y)):
-        np.testing.assert_allclose(got, want, rtol=0, atol=1e-11)  # DOP853 rtol 1e-12
+    s, ref = partial_sum_vs_dop853(p, 40, t, atol=1e-11)   # DOP853 rtol 1e-12
     Phi, phi = p.resolvent_from_state(ref.vx, ref.vy)
     np.testing.assert_allclose(s.Phi(t), Phi, atol=1e-11)  # DOP853 rtol 1e-12
     np.testing.assert_allclose(s.phi(t), phi, atol=1e-11)  # DOP853 rtol 1e-12
 
 
-def test_fluid_velocity():
+def test_fluid_velocity(partial_sum_vs_dop853):
     """In a uniform stream V the series in u = v - V plus V matches DOP853 on
     dv/dt = -(alpha|v-V|^(2k) + beta)(v - V) + g."""
     V = (0.3, -0.1)
     p = ds.PowerLinearDrag.from_launch(1.0, 30.0, alpha=1.0, beta=0.5, k=0.3435,
                                        fluid_velocity=V)
     assert p.ux0 == pytest.approx(np.cos(np.deg2rad(30)) - 0.3)
-    t = np.linspace(0, 0.2, 5)
-    ref = ds.reference.solve(p, t)
-    s = p.series(40)
-    vx, vy = s.velocity(t)
-    x, y = s.position(t)
-    for got, want in ((vx, ref.vx), (vy, ref.vy), (x, ref.x), (y, ref.y)):
-        np.testing.assert_allclose(got, want, atol=1e-11)  # DOP853 rtol 1e-12
+    partial_sum_vs_dop853(p, 40, np.linspace(0, 0.2, 5), atol=1e-11)   # DOP853 rtol 1e-12
 
 
 def test_high_precision_against_mpmath_odefun():

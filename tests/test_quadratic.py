@@ -55,18 +55,12 @@ def test_printed_a3_in_cartesian_form():
 
 
 @pytest.mark.parametrize("angle", [15.0, 40.0, 60.0, -20.0])
-def test_velocity_and_position_against_dop853(angle):
+def test_velocity_and_position_against_dop853(angle, partial_sum_vs_dop853):
     """Inside the convergence radius (t <= 0.5 here), the order-40 partial sum
     agrees with DOP853 on the original equations to ~1e-11 (DOP853 rtol 1e-12
     plus quadrature rounding)."""
     p = ds.QuadraticDrag.from_launch(1.0, angle)
-    t = np.linspace(0, 0.5, 11)
-    s = p.series(40)
-    ref = ds.reference.solve(p, t, method="DOP853")
-    vx, vy = s.velocity(t)
-    x, y = s.position(t)
-    for got, want in ((vx, ref.vx), (vy, ref.vy), (x, ref.x), (y, ref.y)):
-        np.testing.assert_allclose(got, want, rtol=0, atol=1e-11)
+    partial_sum_vs_dop853(p, 40, np.linspace(0, 0.5, 11), atol=1e-11)
 
 
 def test_phi_against_state_of_reference():
@@ -134,21 +128,13 @@ def test_no_drag_is_the_parabola():
     np.testing.assert_allclose(y, 1.2 * t - 9.81 * t ** 2 / 2, atol=1e-13)
 
 
-def test_fluid_velocity_absolute_quantities():
+def test_fluid_velocity_absolute_quantities(partial_sum_vs_dop853):
     """In a wind V, the series (in u = v - V) plus V matches DOP853 on the
     original absolute equations dv/dt = -alpha|v-V|(v-V) + g."""
     V = (-0.4, 0.1)
     p = ds.QuadraticDrag.from_launch(1.5, 35.0, alpha=1.0, g=1.0, fluid_velocity=V)
     assert p.ux0 == pytest.approx(1.5 * np.cos(np.deg2rad(35)) + 0.4)
-    t = np.linspace(0, 0.3, 7)
-    ref = ds.reference.solve(p, t)
-    s = p.series(40)
-    vx, vy = s.velocity(t)
-    x, y = s.position(t)
-    np.testing.assert_allclose(vx, ref.vx, atol=1e-11)
-    np.testing.assert_allclose(vy, ref.vy, atol=1e-11)
-    np.testing.assert_allclose(x, ref.x, atol=1e-11)
-    np.testing.assert_allclose(y, ref.y, atol=1e-11)
+    partial_sum_vs_dop853(p, 40, np.linspace(0, 0.3, 7), atol=1e-11)
 
 
 @pytest.mark.parametrize("kwargs, match", [

@@ -141,18 +141,14 @@ CASES = [  # (vx0, vy0, y0, alpha, gamma, g)
 
 
 @pytest.mark.parametrize("case", CASES)
-def test_velocity_and_position_against_dop853(case):
+def test_velocity_and_position_against_dop853(case, partial_sum_vs_dop853):
     """Inside the radius (t <= 0.25; Mercer-Roberts estimates 0.39..1.03 for these),
     the order-60 partial sum matches DOP853 on the ORIGINAL absolute equations
     (rtol 1e-12) to 1e-10 (DOP853 tolerance plus quadrature rounding)."""
     p = ds.ShearFlow(*case)
     t = np.linspace(0, 0.25, 6)
-    ref = ds.reference.solve(p, t)
-    s = p.series(60)
-    vx, vy = s.velocity(t)
+    s, _ = partial_sum_vs_dop853(p, 60, t, atol=1e-10)
     x, y = s.position(t)
-    for got, want in ((vx, ref.vx), (vy, ref.vy), (x, ref.x), (y, ref.y)):
-        np.testing.assert_allclose(got, want, rtol=0, atol=1e-10)
     assert y[0] == pytest.approx(case[2], abs=1e-15) and x[0] == 0
 
 
