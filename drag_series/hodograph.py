@@ -47,6 +47,7 @@ from scipy.integrate import quad
 
 from . import _validate as check
 from .parker import _single, parker_F
+from .quadratic import SYMBOLS as _QSYMBOLS
 
 __all__ = [
     "SYMBOLS",
@@ -60,10 +61,11 @@ __all__ = [
     "position",
 ]
 
-#: sympy symbols of the symbolic derivations of this module
+#: sympy symbols of the symbolic derivations of this module (alpha and g are
+#: those of :mod:`drag_series.quadratic`)
 SYMBOLS = {
-    "alpha": sympy.Symbol("alpha", positive=True),
-    "g": sympy.Symbol("g", positive=True),
+    "alpha": _QSYMBOLS["alpha"],
+    "g": _QSYMBOLS["g"],
     "ux0": sympy.Symbol("u_x0", positive=True),
     "uy0": sympy.Symbol("u_y0", real=True),
     "theta": sympy.Symbol("theta", real=True),

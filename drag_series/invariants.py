@@ -48,20 +48,16 @@ import sympy
 from . import _validate as check
 from .parker import parker_F
 from .problem import _expand
-from .quadratic import SYMBOLS as _QSYMBOLS
+from .hodograph import SYMBOLS as _HSYMBOLS
 
 __all__ = ["U_star", "energy", "energy_drift", "xi", "didion", "didion_printed",
            "hamiltonian", "SYMBOLS", "U_star_symbolic", "xi_symbolic",
            "poisson_bracket", "hamilton_equations"]
 
-#: sympy symbols of the symbolic helpers (Cartesian launch components)
+#: sympy symbols of the symbolic helpers (Cartesian launch components; the
+#: launch, drag, resolvent and angle symbols are those of :mod:`drag_series.hodograph`)
 SYMBOLS = {
-    "ux0": sympy.Symbol("u_x0", positive=True),
-    "uy0": sympy.Symbol("u_y0", real=True),
-    "alpha": _QSYMBOLS["alpha"],
-    "g": _QSYMBOLS["g"],
-    "Phi": sympy.Symbol("Phi", real=True),
-    "theta": sympy.Symbol("theta", real=True),
+    **{k: _HSYMBOLS[k] for k in ("ux0", "uy0", "alpha", "g", "Phi", "theta")},
     "q": sympy.Symbol("q", real=True),
     "p": sympy.Symbol("p", positive=True),
     "m_p": sympy.Symbol("m_p", positive=True),
