@@ -87,6 +87,11 @@ import numpy as np
 from . import _validate as check
 from . import taylor
 
+try:   # numpy's C einsum without the Python-level argument parsing (same result)
+    from numpy._core.multiarray import c_einsum as _einsum
+except ImportError:  # pragma: no cover - other numpy layouts
+    _einsum = np.einsum
+
 __all__ = [
     "trajectory",
     "flight",
@@ -193,82 +198,51 @@ def dot_rows(a, b, lo: int, hi: int, n: int, out=None):
             out[...] = zero
             return out
         return zero
-    return np.einsum("km,km->m", a[lo:hi + 1], b[n - hi:n - lo + 1][::-1], out=out)
+    rows, cols = a[lo:hi + 1], b[n - hi:n - lo + 1][::-1]
+    if out is None:
+        return _einsum("km,km->m", rows, cols)
+    return _einsum("km,km->m", rows, cols, out=out)
 
 
 def quadratic_state_coefficients(ux0, uy0, alpha, g, fluid_velocity, x0, y0, order: int):
     r"""Taylor coefficients of one step of quadratic drag, for a batch (float64).
 
     For the launches :math:`\mathbf u_0 = (u_{x,0}, u_{y,0})` from
-    :math:`(x_0, y_0)` (arrays of shape ``(M,)``; ``alpha``, ``g`` scalars) it
-    runs, coefficient by coefficient, the recurrences of the engine for
+    :math:`(x_0, y_0)` (arrays of shape ``(M,)``; ``alpha``, ``g`` scalars):
 
-    * :math:`w = u_{y,0} - g\Phi`, :math:`q = u_{x,0}^2 + w^2` and
-      :math:`s = \sqrt q` (``mul_coefficient``, ``sqrt_coefficient``):
-      :math:`s_n = \bigl(\sum_{k=0}^{n} w_k w_{n-k} - \sum_{k=1}^{n-1} s_k s_{n-k}\bigr)/(2s_0)`,
-      each symmetric sum taken over half its terms;
-    * :math:`\ddot\Phi = \alpha s` (``eq:basicproblemreducephi``):
-      :math:`\Phi_{n+2} = \alpha s_n/((n+1)(n+2))`;
-    * :math:`u_x = u_{x,0}/\phi`, :math:`u_y = w/\phi` with :math:`\phi = \dot\Phi`
-      (``div_coefficient`` with :math:`\phi_0 = 1`;
-      ``eq:basicproblemxcompform``, ``eq:basicproblemycompform``);
+    * the resolvent from :func:`resolvent_coefficients`, as
+      :math:`w = u_{y,0} - g\Phi = s_0\,\omega` and
+      :math:`-\phi_n = -(n+1)\Phi_{n+1} = (n+1)\,w_{n+1}/g`;
+    * :math:`u_x = u_{x,0}/\phi`, :math:`u_y = w/\phi` by Taylor division
+      (the engine's ``div_coefficient`` with :math:`\phi_0 = 1`;
+      ``eq:basicproblemxcompform``, ``eq:basicproblemycompform``), each sum
+      :math:`\sum_k \phi_k u_{n-k}` one :func:`dot_rows` over the batch;
     * :math:`v = u + V`, :math:`x = x_0 + \int v_x`, :math:`y = y_0 + \int v_y`.
-
-    Every sum :math:`\sum_k a_k b_{n-k}` is one ``einsum`` over the batch
-    (as :func:`dot_rows`), and the arrays are updated in place, so a
-    coefficient costs a handful of numpy calls whatever ``M``.
 
     Returns ``(Z, R)``: ``Z`` of shape ``(order+1, 4, M)`` holds the
     coefficients of ``(x, y, vx, vy)``, ``R`` of shape ``(order+1, 1, M)``
     those of :math:`\phi = \dot\Phi`.  Equal (to rounding) to the lazy engine's
-    :func:`state_coefficients`; this is the fast path of :func:`trajectory`.
+    :func:`state_coefficients`; this is the fast path of :func:`flight`, whose
+    roots need the polynomials of the position and the velocity.
     """
     N = order
     ux0 = np.asarray(ux0, dtype=float)
     uy0 = np.asarray(uy0, dtype=float)
     m = ux0.shape[0]
-    einsum = np.einsum
-    # every row below is written before it is read
-    W = np.empty((N + 2, m))        # w = uy0 - g Phi
-    S = np.empty((N, m))            # s = sqrt(ux0^2 + w^2)
+    W, s0 = resolvent_coefficients(ux0, uy0, alpha, g, N)
+    W *= s0                         # w = uy0 - g Phi
+    W[0], W[1] = uy0, -g            # exactly (Phi_0 = 0, Phi_1 = 1)
     psi = np.empty((N + 1, m))      # -phi, so that the division is one sum
+    psi[0] = -1.0
+    np.multiply(W[2:N + 2], (np.arange(2, N + 2) / g)[:, None], out=psi[1:])
     Z = np.empty((N + 1, 4, m))
     UX, UY = Z[:, 2], Z[:, 3]       # u = v - V (V is added at the end)
-    tmp = np.empty(m)
-    W[0] = uy0
-    W[1] = -g                       # Phi_1 = 1
-    s0 = np.hypot(ux0, uy0)
-    S[0] = s0
-    inv_s0 = 1.0 / s0
-    inv2s0 = 0.5 * inv_s0
-    np.multiply(s0, -0.5 * g * alpha, out=W[2])     # Phi_2 = alpha s0 / 2
-    psi[0] = -1.0
-    np.multiply(W[2], 2.0 / g, out=psi[1])          # -phi_1 = -2 Phi_2
     UX[0] = ux0
     UY[0] = uy0
     for n in range(1, N + 1):
-        if n <= N - 1:
-            # s_n: the pairs (k, n-k) with k < n/2 twice, the middle term once
-            sn = S[n]
-            half = (n - 1) // 2
-            einsum("km,km->m", W[0:half + 1], W[n - half:n + 1][::-1], out=sn)
-            if half >= 1:
-                einsum("km,km->m", S[1:half + 1], S[n - half:n][::-1], out=tmp)
-                sn -= tmp
-            sn *= inv_s0
-            if n % 2 == 0:
-                mid = n // 2
-                np.multiply(W[mid], W[mid], out=tmp)
-                tmp -= S[mid] * S[mid]
-                tmp *= inv2s0
-                sn += tmp
-            # Phi'' = alpha s:  w_{n+2} = -g Phi_{n+2} = -g alpha s_n / ((n+1)(n+2))
-            np.multiply(sn, -g * alpha / ((n + 1) * (n + 2)), out=W[n + 2])
-            # -phi_{n+1} = -(n+2) Phi_{n+2} = (n+2) w_{n+2} / g
-            np.multiply(W[n + 2], (n + 2) / g, out=psi[n + 1])
         # u_n = a_n - sum_{k=1}^n phi_k u_{n-k}  (a = ux0 for u_x, a = w for u_y)
-        einsum("km,km->m", psi[1:n + 1], UX[0:n][::-1], out=UX[n])
-        einsum("km,km->m", psi[1:n + 1], UY[0:n][::-1], out=UY[n])
+        dot_rows(psi, UX, 1, n, n, out=UX[n])
+        dot_rows(psi, UY, 1, n, n, out=UY[n])
         UY[n] += W[n]
     Vx, Vy = fluid_velocity
     Z[0, 2] += Vx
@@ -523,12 +497,6 @@ def _trajectory_float(problem, T, rtol, order):
 # ---------------------------------------------------------------------------
 # the float64 path of quadratic drag: the resolvent's series only
 # ---------------------------------------------------------------------------
-try:   # numpy's C einsum without the Python-level argument parsing (same result)
-    from numpy._core.multiarray import c_einsum as _einsum
-except ImportError:  # pragma: no cover - other numpy layouts
-    _einsum = np.einsum
-
-
 def resolvent_coefficients(ux0, uy0, alpha: float, g: float, order: int, work=None):
     r"""Taylor coefficients of the paper's resolvent for a batch, normalised.
 
@@ -676,6 +644,7 @@ class ResolventStepper:
         B[K + 1:2 * K + 1] = n * xi[:, None] ** np.maximum(n - 1, 0)   # tau * omega'
         B[2 * K + 1] = n                                       # tau * omega'(tau)
         self.K, self.B, self.weights = K, B, w
+        self._work = None                      # see workspace()
         self._log_bound = (math.log(rtol) - math.log(N), math.log(rtol) - math.log(N + 1))
         # the quadrature bound: Gauss-Legendre with K nodes on [0, h] has an error
         # ~ rho^(-2K) for a pole at distance d behind the start, where
@@ -697,11 +666,10 @@ class ResolventStepper:
     def coefficients(self, ux, uy):
         """``(W, s0)`` of the step starting with relative velocity ``(ux, uy)``
         (``W`` is a view of the workspace when :meth:`workspace` was called)."""
-        work = getattr(self, "_work", None)
-        if work is not None and work[0].shape[1] < ux.shape[0]:
-            work = None
-        return resolvent_coefficients(ux, uy, self.alpha, self.g, self.order,
-                                      None if work is None else work[:3])
+        work = self._work
+        if work is None or work[0].shape[1] < ux.shape[0]:
+            return resolvent_coefficients(ux, uy, self.alpha, self.g, self.order)
+        return resolvent_coefficients(ux, uy, self.alpha, self.g, self.order, work[:3])
 
     def step_size(self, W, s0=None):
         r"""Per-launch step sizes: the series bound (huge where the series is a
@@ -735,7 +703,7 @@ class ResolventStepper:
         into ``out`` (may be ``state`` itself; default a new array)."""
         N, K, g = self.order, self.K, self.g
         m = W.shape[1]
-        work = getattr(self, "_work", None)
+        work = self._work
         if work is not None and work[3].shape[1] >= m:
             H, V = work[3][:, :m], work[4][:, :m]
         else:
