@@ -23,19 +23,16 @@ Series of one step
     (``eq:basicproblemxcompform``, ``eq:basicproblemycompform``),
     :math:`v = u + V`, and the position by term-wise integration
     :math:`x = x_k + \int_0^\tau v_x`, :math:`y = y_k + \int_0^\tau v_y`.
-    This is what :func:`flight`, the ``dps`` path and the problems other than
-    quadratic drag do.
+    This is what the ``dps`` path and the float64 path of problems without a
+    compiled stepper do (:func:`state_coefficients`).
 
-The float64 trajectory of quadratic drag (:class:`ResolventStepper`)
-    A step computes the resolvent's series only
-    (:func:`resolvent_coefficients`, one square root per order); the velocity
-    anywhere in the step is the paper's *ratio* of two polynomials (no Taylor
-    division), and the displacement is the Gauss-Legendre quadrature of that
-    ratio, all node values coming from one matrix product.  This does a third
-    of the work per order of the state series, so the default order is
-    higher (:func:`resolvent_order`: 20 at ``rtol = 1e-12``, against 15) and
-    the steps longer.  Launches run through a work queue of :data:`CHUNK`
-    lanes: a lane whose launch is done takes the next one.
+The compiled stepper (quadratic drag in float64)
+    A problem whose :meth:`~drag_series.problem.Problem.kernel_parameters`
+    is not None runs in float64 on :mod:`drag_series.kernels.quadratic`: the
+    resolvent's series only, the velocity as the paper's ratio of series,
+    the position by Gauss-Legendre quadrature, and a step control that also
+    knows the distance to the nearest branch point of the speed.  Its default
+    order is :func:`resolvent_order` (20 at ``rtol = 1e-12``).
 
 Step size (from the last two coefficients)
     For every group of series :math:`G` that is evaluated (position
@@ -50,33 +47,23 @@ Step size (from the last two coefficients)
     gives :func:`step_size`.  The order is Jorba & Zou's
     :math:`N = \lceil -\ln\varepsilon/2 + 1\rceil` (:func:`default_order`):
     15 for :math:`\varepsilon = 10^{-12}`, 30 for :math:`10^{-25}`.
-    :class:`ResolventStepper` bounds the relative error of the velocity's
-    denominator :math:`\dot\omega` instead (:meth:`ResolventStepper.step_size`).
 
 Batch
     ``M`` launches (arrays of shape ``(M,)``) are integrated in one vectorized
     pass: every launch has its own step sizes, all launches take their
     :math:`k`-th step together, and a launch leaves the pass when it is done.
-    For :class:`~drag_series.quadratic.QuadraticDrag` in :func:`flight` the
-    coefficients of a step come from a vectorized kernel
-    (:func:`quadratic_state_coefficients`) that
-    runs the engine's recurrences (:func:`drag_series.taylor.mul_coefficient`,
-    ``sqrt_coefficient``, ``div_coefficient``) on 2-D arrays of shape
-    ``(order+1, M)``, with the inner sum :math:`\sum_k a_k b_{n-k}` as one
-    ``einsum`` (:func:`dot_rows`) instead of a Python loop over ``k``; other
-    problems use the lazy engine itself (:func:`state_coefficients`).
 
 Precision
     ``dps=None`` works in float64 and returns float64 arrays.  ``dps=d`` runs
     the same algorithm on mpmath numbers at ``d`` digits, launch by launch
-    (quadratic drag: the same recurrences on lists, the sums by
-    ``mpmath.fdot``; other problems: the lazy engine), and returns numpy
+    (the problem's ``_mp_state_coefficients``: for quadratic drag the
+    recurrences on lists with the sums by ``mpmath.fdot``, for the others
+    the lazy engine), and returns numpy
     *object* arrays of ``mpmath.mpf``.  These carry ``d`` digits; print or
     combine them inside ``mpmath.workdps(d)`` to see or keep them all.
 """
 from __future__ import annotations
 
-import functools
 import math
 import warnings
 from dataclasses import dataclass
@@ -87,22 +74,12 @@ import numpy as np
 from . import _validate as check
 from . import taylor
 
-try:   # numpy's C einsum without the Python-level argument parsing (same result)
-    from numpy._core.multiarray import c_einsum as _einsum
-except ImportError:  # pragma: no cover - other numpy layouts
-    _einsum = np.einsum
-
 __all__ = [
     "trajectory",
     "flight",
     "Flight",
     "default_order",
     "step_size",
-    "dot_rows",
-    "quadratic_state_coefficients",
-    "resolvent_coefficients",
-    "ResolventStepper",
-    "quadrature_nodes",
     "resolvent_order",
     "state_coefficients",
     "pade_state",
@@ -114,9 +91,8 @@ __all__ = [
 
 #: safety factor on the step size of :func:`step_size`
 SAFETY = 0.9
-#: launches per vectorized block of the float64 path, and the width of the
-#: work queue of :class:`ResolventStepper` (keeps the coefficient arrays of a
-#: block in the CPU cache; measured best at 4096 of 2048 - 8192, see benchmarks/)
+#: launches per vectorized block of the float64 path without a compiled
+#: stepper (keeps the coefficient arrays of a block in the CPU cache)
 CHUNK = 4096
 _TINY = np.finfo(float).tiny
 _LOG_SAFETY = math.log(SAFETY)
@@ -153,7 +129,7 @@ def default_order(rtol: float) -> int:
 
 def resolvent_order(rtol: float) -> int:
     r"""Default order :math:`N = \lceil 0.72\,\ln(1/\varepsilon)\rceil` of the
-    :class:`ResolventStepper` (20 for :math:`\varepsilon = 10^{-12}`).
+    compiled stepper (20 for :math:`\varepsilon = 10^{-12}`).
 
     Its step costs :math:`\approx N^2/2` multiply-adds per launch for the
     series plus terms linear in :math:`N` (node evaluation, step control), so
@@ -165,9 +141,10 @@ def resolvent_order(rtol: float) -> int:
     return max(4, int(math.ceil(0.72 * -math.log(rtol))))
 
 
-def _uses_resolvent_stepper(problem, dps) -> bool:
-    from .quadratic import QuadraticDrag
-    return dps is None and type(problem) is QuadraticDrag
+def _has_kernel(problem, dps) -> bool:
+    """Whether the float64 path of ``problem`` runs on a compiled stepper
+    (the problem's :meth:`~drag_series.problem.Problem.kernel_parameters`)."""
+    return dps is None and problem.kernel_parameters() is not None
 
 
 def _check_order(order, rtol, resolvent: bool = False):
@@ -181,120 +158,8 @@ def _check_order(order, rtol, resolvent: bool = False):
 
 
 # ---------------------------------------------------------------------------
-# vectorized recurrences (thin wrappers of drag_series.taylor over 2-D arrays)
+# the series of one step (any problem, through its hooks)
 # ---------------------------------------------------------------------------
-def dot_rows(a, b, lo: int, hi: int, n: int, out=None):
-    r""":math:`\sum_{k=lo}^{hi} a_k b_{n-k}` over the first axis of 2-D arrays.
-
-    The same sum as the engine's ``taylor._dot`` (used by
-    :func:`~drag_series.taylor.mul_coefficient`, ``div_coefficient``,
-    ``sqrt_coefficient``), for coefficient arrays of shape ``(order+1, M)``:
-    one ``einsum`` over ``k`` replaces the Python loop, which is what makes the
-    batch path fast (one call per coefficient instead of ``n``).
-    """
-    if hi < lo:
-        zero = np.zeros(a.shape[1:])
-        if out is not None:
-            out[...] = zero
-            return out
-        return zero
-    rows, cols = a[lo:hi + 1], b[n - hi:n - lo + 1][::-1]
-    if out is None:
-        return _einsum("km,km->m", rows, cols)
-    return _einsum("km,km->m", rows, cols, out=out)
-
-
-def quadratic_state_coefficients(ux0, uy0, alpha, g, fluid_velocity, x0, y0, order: int):
-    r"""Taylor coefficients of one step of quadratic drag, for a batch (float64).
-
-    For the launches :math:`\mathbf u_0 = (u_{x,0}, u_{y,0})` from
-    :math:`(x_0, y_0)` (arrays of shape ``(M,)``; ``alpha``, ``g`` scalars):
-
-    * the resolvent from :func:`resolvent_coefficients`, as
-      :math:`w = u_{y,0} - g\Phi = s_0\,\omega` and
-      :math:`-\phi_n = -(n+1)\Phi_{n+1} = (n+1)\,w_{n+1}/g`;
-    * :math:`u_x = u_{x,0}/\phi`, :math:`u_y = w/\phi` by Taylor division
-      (the engine's ``div_coefficient`` with :math:`\phi_0 = 1`;
-      ``eq:basicproblemxcompform``, ``eq:basicproblemycompform``), each sum
-      :math:`\sum_k \phi_k u_{n-k}` one :func:`dot_rows` over the batch;
-    * :math:`v = u + V`, :math:`x = x_0 + \int v_x`, :math:`y = y_0 + \int v_y`.
-
-    Returns ``(Z, R)``: ``Z`` of shape ``(order+1, 4, M)`` holds the
-    coefficients of ``(x, y, vx, vy)``, ``R`` of shape ``(order+1, 1, M)``
-    those of :math:`\phi = \dot\Phi`.  Equal (to rounding) to the lazy engine's
-    :func:`state_coefficients`; this is the fast path of :func:`flight`, whose
-    roots need the polynomials of the position and the velocity.
-    """
-    N = order
-    ux0 = np.asarray(ux0, dtype=float)
-    uy0 = np.asarray(uy0, dtype=float)
-    m = ux0.shape[0]
-    W, s0 = resolvent_coefficients(ux0, uy0, alpha, g, N)
-    W *= s0                         # w = uy0 - g Phi
-    W[0], W[1] = uy0, -g            # exactly (Phi_0 = 0, Phi_1 = 1)
-    psi = np.empty((N + 1, m))      # -phi, so that the division is one sum
-    psi[0] = -1.0
-    np.multiply(W[2:N + 2], (np.arange(2, N + 2) / g)[:, None], out=psi[1:])
-    Z = np.empty((N + 1, 4, m))
-    UX, UY = Z[:, 2], Z[:, 3]       # u = v - V (V is added at the end)
-    UX[0] = ux0
-    UY[0] = uy0
-    for n in range(1, N + 1):
-        # u_n = a_n - sum_{k=1}^n phi_k u_{n-k}  (a = ux0 for u_x, a = w for u_y)
-        dot_rows(psi, UX, 1, n, n, out=UX[n])
-        dot_rows(psi, UY, 1, n, n, out=UY[n])
-        UY[n] += W[n]
-    Vx, Vy = fluid_velocity
-    Z[0, 2] += Vx
-    Z[0, 3] += Vy
-    Z[0, 0] = x0
-    Z[0, 1] = y0
-    np.multiply(Z[:-1, 2:4], (1.0 / np.arange(1, N + 1))[:, None, None], out=Z[1:, 0:2])
-    R = np.negative(psi)[:, None, :]
-    return Z, R
-
-
-def _mp_dot_rows(a, b, lo, hi, n):
-    """mpmath analogue of :func:`dot_rows` for lists of mpf (``mpmath.fdot``)."""
-    if hi < lo:
-        return mpmath.mpf(0)
-    return mpmath.fdot(a[lo:hi + 1], b[n - hi:n - lo + 1][::-1])
-
-
-def _quadratic_state_coefficients_mp(ux0, uy0, alpha, g, fluid_velocity, x0, y0, order):
-    r"""The recurrences of :func:`quadratic_state_coefficients` for one launch in
-    mpmath numbers (lists), with the sums by ``mpmath.fdot`` (four times faster
-    than the engine's Python loop at 30 digits).  Returns the four coefficient
-    lists of ``(x, y, vx, vy)`` and that of :math:`\phi`."""
-    N = order
-    dot = _mp_dot_rows
-    zero = mpmath.mpf(0)
-    W = [zero] * (N + 2)
-    S = [zero] * N
-    psi = [zero] * (N + 1)
-    UX = [zero] * (N + 1)
-    UY = [zero] * (N + 1)
-    W[0], W[1] = uy0, -g
-    S[0] = s0 = mpmath.hypot(ux0, uy0)
-    inv2s0 = 1 / (2 * s0)
-    W[2] = -g * alpha * s0 / 2
-    psi[0], psi[1] = mpmath.mpf(-1), 2 * W[2] / g
-    UX[0], UY[0] = ux0, uy0
-    for n in range(1, N + 1):
-        if n <= N - 1:
-            S[n] = (dot(W, W, 0, n, n) - dot(S, S, 1, n - 1, n)) * inv2s0
-            W[n + 2] = -g * alpha * S[n] / ((n + 1) * (n + 2))
-            psi[n + 1] = (n + 2) * W[n + 2] / g
-        UX[n] = dot(psi, UX, 1, n, n)
-        UY[n] = dot(psi, UY, 1, n, n) + W[n]
-    Vx, Vy = fluid_velocity
-    vx = [UX[0] + Vx] + UX[1:]
-    vy = [UY[0] + Vy] + UY[1:]
-    x = [x0] + [vx[n - 1] / n for n in range(1, N + 1)]
-    y = [y0] + [vy[n - 1] / n for n in range(1, N + 1)]
-    return [x, y, vx, vy], [-p for p in psi]
-
-
 def state_coefficients(problem, values: dict, x0, y0, order: int):
     r"""Taylor coefficients of one step from the lazy engine (any problem class).
 
@@ -394,18 +259,79 @@ class _Launches:
         self.state = np.stack([np.broadcast_to(np.asarray(c, dtype=float), (M,))
                                for c in problem.initial_state()]).astype(float)
         self.restart = problem._restart_values
-        from .quadratic import QuadraticDrag
-        if type(problem) is QuadraticDrag:
-            alpha, g = float(problem.alpha), float(problem.g)
-            fv = problem.fluid_velocity
 
-            def coefficients(values, state, order):
-                return quadratic_state_coefficients(values["ux0"], values["uy0"], alpha, g,
-                                                    fv, state[0], state[1], order)
-        else:
-            def coefficients(values, state, order):
-                return state_coefficients(problem, values, state[0], state[1], order)
+        def coefficients(values, state, order):
+            return state_coefficients(problem, values, state[0], state[1], order)
         self.coefficients = coefficients
+
+
+class _ApexBranch:
+    r"""The branch points of the speed near the apex of the relative motion, for
+    the step control of the drivers on state series (uniform fluids).
+
+    As in the compiled stepper (:mod:`drag_series.kernels.quadratic`): near the
+    apex :math:`t_a` of the relative motion (:math:`u_y = 0`, where
+    :math:`\dot u_y = -g` for any drag along :math:`-\mathbf u`) the speed has
+    branch points at :math:`t_a \pm i|u_x(t_a)|/g`, which the decay of the last
+    coefficients does not see when :math:`u_x` is small; a step is at most
+    :data:`~drag_series.kernels.KAPPA` times their distance.  ``lib`` is numpy
+    (arrays of lanes) or mpmath (one launch)."""
+
+    def __init__(self, problem, state, lib):
+        self.active = bool(problem.translation_invariant) and hasattr(problem, "fluid_velocity")
+        if not self.active:
+            return
+        self.V = problem.fluid_velocity
+        ux, uy = state[2] - self.V[0], state[3] - self.V[1]
+        self.g = problem._values()["g"]
+        self.lib = lib
+        if lib is np:
+            self.g = float(self.g)
+            down = uy <= 0
+            self.t_apex = np.where(down, uy / self.g, np.nan)   # behind: gravity alone
+            self.delta = np.where(down, np.abs(ux) / self.g, 0.0)
+        else:
+            self.g = mpmath.mpf(float(self.g))
+            self.t_apex = uy / self.g if uy <= 0 else None
+            self.delta = abs(ux) / self.g
+
+    def bound(self, t, h, Z):
+        """The step sizes ``h`` cut to KAPPA times the distance to the branch points
+        (``Z``: the step's coefficients of x, y, vx, vy)."""
+        if not self.active:
+            return h
+        from .kernels import KAPPA
+        Vx, Vy = self.V
+        if self.lib is np:
+            reach = h / KAPPA
+            uy = Z[:, 3].copy()
+            uy[0] -= Vy
+            near = (uy[0] > 0) & np.isfinite(reach)
+            if near.any():
+                near &= _evaluate(uy[:, None, :], reach)[0] <= 0
+            if near.any():
+                i = np.nonzero(near)[0]
+                tau = _first_root(uy[:, i], reach[i])
+                ux = _evaluate(Z[:, 2:3, i], tau)[0] - Vx
+                self.t_apex[i] = t[i] + tau
+                self.delta[i] = np.abs(ux) / self.g
+            known = np.isfinite(self.t_apex)
+            d = np.hypot(self.t_apex - t, self.delta)
+            return np.where(known & (self.delta > 0), np.minimum(h, KAPPA * d), h)
+        uy = [Z[3][0] - Vy] + list(Z[3][1:])
+        reach = h / KAPPA
+        if uy[0] > 0 and reach < mpmath.inf and taylor.horner(uy, reach) <= 0:
+            tau = _first_root_mp(uy, reach)
+            self.t_apex = t + tau
+            self.delta = abs(taylor.horner(Z[2], tau) - Vx) / self.g
+        if self.t_apex is None or self.delta == 0:
+            return h
+        return min(h, KAPPA * mpmath.hypot(self.t_apex - t, self.delta))
+
+    def keep(self, mask):
+        """Drop the lanes that are done (numpy)."""
+        if self.active:
+            self.t_apex, self.delta = self.t_apex[mask], self.delta[mask]
 
 
 def _march(launches, t_end, order, rtol, on_step):
@@ -427,10 +353,11 @@ def _march(launches, t_end, order, rtol, on_step):
         state = launches.state[:, lanes]
         t = np.zeros(lanes.size)
         tend = t_end[lanes]
+        branch = _ApexBranch(launches.problem, state, np)
         steps = 0
         while lanes.size:
             Z, R = launches.coefficients(values, state, order)
-            h = step_size(Z, R, rtol)
+            h = branch.bound(t, step_size(Z, R, rtol), Z)
             remaining = tend - t
             if np.isinf(remaining).any():
                 # no end time: an exact polynomial step (no bound) is capped by
@@ -454,6 +381,7 @@ def _march(launches, t_end, order, rtol, on_step):
                 keep = ~done
                 lanes, t, tend, state = lanes[keep], t[keep], tend[keep], state[:, keep]
                 values = {k: v[keep] for k, v in values.items()}
+                branch.keep(keep)
             steps += 1
             if steps > _MAX_STEPS:
                 raise RuntimeError(
@@ -470,9 +398,9 @@ def _sample_pairs(first, count):
     return rep, first[rep] + (np.arange(rep.size) - offset)
 
 
-def _trajectory_float(problem, T, rtol, order):
-    if _uses_resolvent_stepper(problem, None):
-        return _trajectory_resolvent(problem, T, rtol, order)
+def _trajectory_float(problem, T, rtol, order, threads=None):
+    if _has_kernel(problem, None):
+        return _trajectory_kernel(problem, T, rtol, order, threads)
     launches = _Launches(problem)
     M, K = launches.M, T.size
     out = np.empty((4, M, K))
@@ -495,342 +423,43 @@ def _trajectory_float(problem, T, rtol, order):
 
 
 # ---------------------------------------------------------------------------
-# the float64 path of quadratic drag: the resolvent's series only
+# the float64 path of problems with a compiled stepper (quadratic drag)
 # ---------------------------------------------------------------------------
-def resolvent_coefficients(ux0, uy0, alpha: float, g: float, order: int, work=None):
-    r"""Taylor coefficients of the paper's resolvent for a batch, normalised.
-
-    For the launches :math:`\mathbf u_0 = (u_{x,0}, u_{y,0})` (float64 arrays of
-    shape ``(M,)``, :math:`u_{x,0} > 0`; ``alpha``, ``g`` scalars) returns
-    ``(W, s0)``: ``s0`` is :math:`s_0 = \|\mathbf u_0\|` and ``W`` (shape
-    ``(order+2, M)``) holds the coefficients :math:`\omega_0..\omega_{N+1}` of
-
-    .. math::
-        \omega(t) = \frac{u_{y,0} - g\Phi(t)}{s_0},\qquad
-        \ddot\omega = -\alpha g\,\sigma,\qquad
-        \sigma = \sqrt{\beta^2 + \omega^2},\quad \beta = u_{x,0}/s_0,
-
-    i.e. the paper's ``eq:basicproblemreducephi``,
-    :math:`\ddot\Phi = \alpha\sqrt{u_{x,0}^2 + (u_{y,0}-g\Phi)^2}`, in units of
-    :math:`s_0` (so that :math:`\sigma_0 = 1` and no coefficient needs a
-    division).  The recurrences are those of the engine
-    (:func:`~drag_series.taylor.mul_coefficient`, ``sqrt_coefficient``):
-    :math:`\sigma_n = \tfrac12\bigl(\sum_{k=0}^{n}\omega_k\omega_{n-k}
-    - \sum_{k=1}^{n-1}\sigma_k\sigma_{n-k}\bigr)`, each symmetric sum over half
-    its terms, and :math:`\omega_{n+2} = -\alpha g\,\sigma_n/((n+1)(n+2))`.
-    Each sum is one ``einsum`` over the batch.  ``work`` (optional): three
-    arrays of shapes ``(order+2, >= M)``, ``(order+1, >= M)`` and
-    ``((order+1)//2, >= M)`` to write into (the returned ``W`` is then a view
-    of the first).  The velocity is the paper's
-    ratio (``eq:basicproblemxcompform``, ``eq:basicproblemycompform``) with
-    :math:`\phi = \dot\Phi = -s_0\dot\omega/g`:
-    :math:`u_x = -g\beta/\dot\omega`, :math:`u_y = -g\,\omega/\dot\omega`.
-    """
-    N = order
-    ux0 = np.asarray(ux0, dtype=float)
-    uy0 = np.asarray(uy0, dtype=float)
-    m = ux0.shape[0]
-    top = (N - 1) // 2                  # the largest middle index n/2 used below
-    if work is None:
-        W, S, D = np.empty((N + 2, m)), np.empty((N + 1, m)), np.empty((top + 1, m))
-    else:
-        W, S, D = (a[:, :m] for a in work)
-    tmp = S[N]
-    s0 = np.hypot(ux0, uy0)
-    inv = 1.0 / s0
-    mul, sub, add = np.multiply, np.subtract, np.add
-    mul(uy0, inv, out=W[0])
-    mul(inv, -g, out=W[1])
-    S[0] = 1.0
-    ag = -alpha * g
-    W[2] = 0.5 * ag
-    for n in range(1, N):
-        # sigma_n: the pairs (k, n-k) with k < n/2 once each (the sums are
-        # symmetric, hence no factor 1/2), the middle (w_m^2 - s_m^2)/2 from D
-        sn = S[n]
-        half = (n - 1) // 2
-        _einsum("km,km->m", W[0:half + 1], W[n - half:n + 1][::-1], out=sn)
-        if half:
-            _einsum("km,km->m", S[1:half + 1], S[n - half:n][::-1], out=tmp)
-            sub(sn, tmp, out=sn)
-        if n % 2 == 0:
-            add(sn, D[n // 2], out=sn)
-        if n <= top:
-            d = D[n]
-            mul(W[n], W[n], out=d)
-            mul(sn, sn, out=tmp)
-            sub(d, tmp, out=d)
-            mul(d, 0.5, out=d)
-        mul(sn, ag / ((n + 1) * (n + 2)), out=W[n + 2])
-    return W, s0
+def _kernel_launches(problem, height=0.0):
+    """The problem's compiled-stepper data (see :meth:`Problem.kernel_parameters`)
+    as the contiguous arrays the kernel takes, or None."""
+    spec = problem.kernel_parameters()
+    if spec is None:
+        return None
+    M = _batch_size(problem)
+    ux0 = np.ascontiguousarray(np.broadcast_to(np.asarray(spec["ux0"], dtype=float), (M,)))
+    uy0 = np.ascontiguousarray(np.broadcast_to(np.asarray(spec["uy0"], dtype=float), (M,)))
+    y0 = np.ascontiguousarray(np.broadcast_to(np.asarray(height, dtype=float), (M,)))
+    return spec, ux0, uy0, y0
 
 
-@functools.lru_cache(maxsize=None)
-def _gauss_legendre(K: int):
-    """Gauss-Legendre nodes and weights on [0, 1]."""
-    x, w = np.polynomial.legendre.leggauss(K)
-    return (x + 1) / 2, w / 2
+def _batch_size(problem) -> int:
+    return int(np.prod(problem.batch_shape, dtype=int)) if problem.batch_shape else 1
 
 
-def quadrature_nodes(order: int) -> int:
-    r"""Number :math:`K = \lceil N/2\rceil` of Gauss-Legendre nodes per step for
-    the position integrals of the order-``N`` step of :class:`ResolventStepper`.
-
-    The rule is exact for polynomials of degree :math:`2K-1 \ge N-1`; on the
-    integrand :math:`1/\dot\omega`, analytic in the disk of radius
-    :math:`R > h/\varepsilon^{1/N}` about the start, its error is of the order
-    of :math:`(h/R)^{2K} \lesssim \varepsilon` times the (small) Gauss
-    constant.  Measured against 30-digit solutions (``N = 15..24``, the
-    tests): below :math:`10^{-13}` of the state over whole trajectories; in
-    development, two to four nodes fewer gave :math:`10^{-12}` to
-    :math:`4\cdot10^{-11}` (``N = 20..28``)."""
-    return (order + 1) // 2
+def _report_failures(status, what):
+    """Warn about the launches the kernel could not compute (their results are NaN)."""
+    from .kernels.quadratic import STATUS
+    bad = np.nonzero(status)[0]
+    if bad.size:
+        reasons = ", ".join(sorted({STATUS[int(c)] for c in status[bad]}))
+        shown = ", ".join(str(int(i)) for i in bad[:10]) + (", ..." if bad.size > 10 else "")
+        warnings.warn(f"{what}: {bad.size} of {status.size} launches could not be computed "
+                      f"({reasons}); their entries are NaN (launch indices {shown})",
+                      RuntimeWarning, stacklevel=4)
 
 
-class ResolventStepper:
-    r"""One step of quadratic drag from the resolvent's series alone (float64).
-
-    The step about :math:`t_k` computes only :math:`\omega` (the resolvent,
-    :func:`resolvent_coefficients`); the velocity at any :math:`\tau` in the
-    step is the paper's ratio of series, and the displacement is the
-    Gauss-Legendre quadrature of that ratio on :math:`[0, \tau]` with
-    :func:`quadrature_nodes` nodes,
-
-    .. math::
-        \Delta x = \int_0^\tau \Bigl(V_x - \frac{g\beta}{\dot\omega}\Bigr),\qquad
-        \Delta y = \int_0^\tau \Bigl(V_y - \frac{g\,\omega}{\dot\omega}\Bigr),
-
-    where all values of :math:`\omega, \dot\omega` at the nodes and at
-    :math:`\tau` come from one matrix product of the scaled coefficients
-    :math:`\omega_n\tau^n` with a fixed matrix of node powers.  Compared with
-    the series of the whole state (:func:`quadratic_state_coefficients`) this
-    saves the two Taylor divisions :math:`u = (\cdot)/\phi`, two thirds of the
-    work per order, so that a higher order (more digits per step, larger
-    steps) pays.
-
-    Step size, the smaller of two bounds:
-
-    * the series: the velocity's denominator :math:`\dot\omega` must be
-      accurate to ``rtol`` relative (then so are :math:`u_x`, :math:`u_y`,
-      because :math:`|\dot\omega|` only grows along a step), i.e. for
-      :math:`n \in \{N, N+1\}`
-      :math:`n|\omega_n| h^{n-1} \le \varepsilon|\omega_1|`, times
-      :data:`SAFETY`;
-    * the quadrature: the velocity, unlike the resolvent, has a pole where
-      :math:`\phi = 0`, at the backward blow-up of the speed, a time
-      :math:`d \ge \operatorname{arccot}(s_0/v_t)/\sqrt{\alpha g} \ge
-      1/(\alpha(s_0 + v_t))` before the start (from
-      :math:`-\mathrm d s/\mathrm dt \le \alpha s^2 + g` backwards;
-      :math:`v_t = \sqrt{g/\alpha}`).  Gauss-Legendre with :math:`K` nodes on
-      :math:`[0, h]` errs by :math:`\sim\rho^{-2K}` for a pole at distance
-      :math:`d` behind, :math:`(\rho+\rho^{-1})/2 = 1 + 2d/h`; requiring
-      :math:`\rho^{-2K} \le \varepsilon/100` gives :math:`h \le c_K d`
-      (``quadrature_factor``, 1.25 for :math:`\varepsilon = 10^{-12}`,
-      :math:`K = 10`).  This bound only binds for launches faster than about
-      :math:`3v_t`; without it the position of a launch at :math:`10v_t`
-      was off by :math:`4\cdot10^{-9}`, at :math:`100v_t` by :math:`10^{-3}`.
-    """
-
-    def __init__(self, alpha: float, g: float, fluid_velocity, order: int, rtol: float):
-        self.alpha, self.g, self.order, self.rtol = float(alpha), float(g), order, rtol
-        self.Vx, self.Vy = (float(v) for v in fluid_velocity)
-        N = order
-        K = quadrature_nodes(N)
-        xi, w = _gauss_legendre(K)
-        n = np.arange(N + 2)
-        B = np.zeros((2 * K + 2, N + 2))
-        B[:K] = xi[:, None] ** n                               # omega at the nodes
-        B[K] = 1.0                                             # omega at tau
-        B[K + 1:2 * K + 1] = n * xi[:, None] ** np.maximum(n - 1, 0)   # tau * omega'
-        B[2 * K + 1] = n                                       # tau * omega'(tau)
-        self.K, self.B, self.weights = K, B, w
-        self._work = None                      # see workspace()
-        self._log_bound = (math.log(rtol) - math.log(N), math.log(rtol) - math.log(N + 1))
-        # the quadrature bound: Gauss-Legendre with K nodes on [0, h] has an error
-        # ~ rho^(-2K) for a pole at distance d behind the start, where
-        # (rho + 1/rho)/2 = 1 + 2d/h; rho^(-2K) <= rtol/100 gives h <= c_K d
-        rho = (rtol / 100.0) ** (-1.0 / (2 * K))
-        c_K = 2.0 / ((rho + 1.0 / rho) / 2.0 - 1.0)
-        self.quadrature_factor = c_K
-        if self.alpha > 0:
-            self._v_terminal = math.sqrt(self.g / self.alpha)
-            self._quadrature_reach = c_K / self.alpha
-
-    def workspace(self, m: int):
-        """Reusable arrays for batches of up to ``m`` lanes (no allocation per step)."""
-        N = self.order
-        self._work = (np.empty((N + 2, m)), np.empty((N + 1, m)),
-                      np.empty(((N + 1) // 2, m)), np.empty((N + 2, m)),
-                      np.empty((2 * self.K + 2, m)))
-
-    def coefficients(self, ux, uy):
-        """``(W, s0)`` of the step starting with relative velocity ``(ux, uy)``
-        (``W`` is a view of the workspace when :meth:`workspace` was called)."""
-        work = self._work
-        if work is None or work[0].shape[1] < ux.shape[0]:
-            return resolvent_coefficients(ux, uy, self.alpha, self.g, self.order)
-        return resolvent_coefficients(ux, uy, self.alpha, self.g, self.order, work[:3])
-
-    def step_size(self, W, s0=None):
-        r"""Per-launch step sizes: the series bound (huge where the series is a
-        polynomial, as for ``alpha = 0``: the caller cuts it at the end time),
-        and, given the speeds ``s0``, the quadrature bound
-        :math:`h \le c_K\,d` (see the class docstring)."""
-        N = self.order
-        a = np.abs(W[[1, N, N + 1]])
-        np.maximum(a, _TINY, out=a)          # a vanishing coefficient sets no bound
-        np.log(a, out=a)
-        c0, c1 = self._log_bound
-        b0 = np.subtract(a[0], a[1], out=a[1])
-        b0 += c0
-        b0 *= 1.0 / (N - 1)
-        b1 = np.subtract(a[0], a[2], out=a[2])
-        b1 += c1
-        b1 *= 1.0 / N
-        np.minimum(b0, b1, out=b0)
-        b0 += _LOG_SAFETY
-        h = np.exp(b0, out=b0)
-        if s0 is not None and self.alpha > 0:
-            # d >= 1 / (alpha (s0 + v_t)): the backward blow-up of the speed
-            hq = np.add(s0, self._v_terminal)
-            np.divide(self._quadrature_reach, hq, out=hq)
-            np.minimum(h, hq, out=h)
-        return h
-
-    def advance(self, W, s0, state, tau, out=None):
-        r"""The state ``(x, y, u_x, u_y)`` (rows of ``state``, shape ``(4, m)``;
-        relative velocity) after ``tau`` (per lane, ``0 < tau <= h``), written
-        into ``out`` (may be ``state`` itself; default a new array)."""
-        N, K, g = self.order, self.K, self.g
-        m = W.shape[1]
-        work = self._work
-        if work is not None and work[3].shape[1] >= m:
-            H, V = work[3][:, :m], work[4][:, :m]
-        else:
-            H, V = np.empty_like(W), np.empty((2 * K + 2, m))
-        if out is None:
-            out = np.empty((4, m))
-        # H_n = omega_n tau^n: the powers of tau by doubling, then one product
-        H[0] = 1.0
-        H[1] = tau
-        k = 1                                # rows 0..k hold tau^0..tau^k
-        while k < N + 1:
-            c = min(k, N + 1 - k)
-            np.multiply(H[1:1 + c], H[k], out=H[k + 1:k + 1 + c])   # tau^(k+j) = tau^k tau^j
-            k += c
-        np.multiply(H, W, out=H)
-        np.matmul(self.B, H, out=V)
-        R = V[K + 1:]
-        np.reciprocal(R, out=R)              # 1 / (tau omega') at the nodes and at tau
-        ix = self.weights @ R[:K]
-        np.multiply(V[:K], R[:K], out=V[:K])
-        iy = self.weights @ V[:K]
-        gt = tau * -g
-        beta = np.divide(state[2], s0)
-        ix *= beta
-        ix *= gt
-        ix *= tau
-        iy *= gt
-        iy *= tau
-        if self.Vx:
-            ix += self.Vx * tau
-        if self.Vy:
-            iy += self.Vy * tau
-        np.add(state[0], ix, out=out[0])
-        np.add(state[1], iy, out=out[1])
-        gR = np.multiply(R[K], gt, out=gt)
-        np.multiply(gR, beta, out=out[2])
-        np.multiply(gR, V[K], out=out[3])
-        return out
-
-
-def _trajectory_resolvent(problem, T, rtol, order, record=None):
-    """Float64 :func:`trajectory` of a QuadraticDrag batch with the
-    :class:`ResolventStepper`; ``record(lanes, t1)`` (if given) sees every
-    step's end times."""
-    M = int(np.prod(problem.batch_shape, dtype=int)) if problem.batch_shape else 1
-    K = T.size
-    Vx, Vy = problem.fluid_velocity
-    stepper = ResolventStepper(problem.alpha, problem.g, problem.fluid_velocity, order, rtol)
-    ux_all = np.broadcast_to(np.asarray(problem.ux0, dtype=float), (M,))
-    uy_all = np.broadcast_to(np.asarray(problem.uy0, dtype=float), (M,))
-    out = np.empty((4, M, K))
-    zeros = int(np.searchsorted(T, 0.0, side="right"))
-    out[0:2, :, :zeros] = 0.0
-    out[2, :, :zeros] = (ux_all + Vx)[:, None]
-    out[3, :, :zeros] = (uy_all + Vy)[:, None]
-    if zeros == K:
-        return out
-    t_end = T[-1]
-    block = 4 * CHUNK
-    width = min(M, CHUNK)
-    stepper.workspace(width)
-    V = np.array([0.0, 0.0, Vx, Vy])[:, None]
-    start = np.zeros((4, M))
-    start[2], start[3] = ux_all, uy_all
-    # a work queue: a lane that finishes takes the next launch, so that every
-    # step runs on a full block of lanes (the step is a restart anyway)
-    lanes = np.arange(width)                 # the launch in each lane
-    pool = width                             # the next launch to start
-    S = start[:, :width].copy()              # x, y, u_x, u_y of each lane
-    t = np.zeros(width)
-    nxt = np.full(width, zeros)              # the next sample not yet written
-    steps, max_steps = 0, _MAX_STEPS * (1 + M // width)
-    while lanes.size:
-        W, s0 = stepper.coefficients(S[2], S[3])
-        h = stepper.step_size(W, s0)
-        remaining = t_end - t
-        last = h >= remaining
-        np.copyto(h, remaining, where=last)
-        t1 = t + h
-        np.copyto(t1, t_end, where=last)
-        if not (t1 > t).all():               # also h = NaN, and h below an ulp of t
-            i = int(np.argmin(t1 > t))
-            raise RuntimeError(f"continuation stalled for launch {lanes[i]} at t = "
-                               f"{t[i]!r} (step size {h[i]!r})")
-        if K > 1:
-            # samples inside (t, t1): the quadrature to each sample time
-            e = np.searchsorted(T, t1, side="left")
-            count = e - nxt
-            if count.any():
-                rep, j = _sample_pairs(nxt, count)
-                for c0 in range(0, rep.size, block):
-                    r, jj = rep[c0:c0 + block], j[c0:c0 + block]
-                    inner = stepper.advance(W[:, r], s0[r], S[:, r], T[jj] - t[r])
-                    inner += V
-                    out[:, lanes[r], jj] = inner
-        stepper.advance(W, s0, S, h, out=S)
-        t = t1
-        # the sample at the step's end, if any, is the new state
-        if K > 1:
-            hit = T[np.minimum(e, K - 1)] == t1
-            nxt = e + hit
-            i = np.nonzero(hit)[0]
-            if i.size:
-                out[:, lanes[i], e[i]] = S[:, i] + V
-        if record is not None:
-            record(lanes, t1)
-        steps += 1
-        if steps > max_steps:
-            raise RuntimeError(f"launches unfinished after {_MAX_STEPS} steps each; "
-                               f"raise the order")
-        done = np.nonzero(last)[0]
-        if done.size:
-            if K == 1:
-                out[:, lanes[done], 0] = S[:, done] + V
-            k = min(done.size, M - pool)
-            if k:                            # refill with the next launches
-                f, new = done[:k], np.arange(pool, pool + k)
-                pool += k
-                lanes[f] = new
-                S[:, f] = start[:, new]
-                t[f] = 0.0
-                if K > 1:
-                    nxt[f] = zeros
-            if k < done.size:                # the queue is empty: drop the rest
-                keep = np.ones(lanes.size, dtype=bool)
-                keep[done[k:]] = False
-                lanes, t, S, nxt = lanes[keep], t[keep], S[:, keep], nxt[keep]
+def _trajectory_kernel(problem, T, rtol, order, threads):
+    from .kernels import quadratic as kernel
+    spec, ux0, uy0, y0 = _kernel_launches(problem)
+    out, status = kernel.run("trajectory", ux0, uy0, y0, spec["alpha"], spec["g"],
+                             spec["fluid_velocity"], rtol, order, T=T, threads=threads)
+    _report_failures(status, "trajectory")
     return out
 
 
@@ -877,42 +506,89 @@ def _deflated(c, ground):
 
 @dataclass
 class Flight:
-    """Landing and apex of a flight (see :func:`flight`).
+    r"""Landing and apex of a flight (see :func:`flight`).
 
     ``time``: landing time (``y = 0``, ``y`` decreasing); ``range``: ``x`` at
-    landing; ``apex_time``, ``apex_height``: time and ``y`` where ``vy = 0``
-    (``vy`` decreasing).  Arrays of the batch shape (float64, or object arrays
-    of ``mpmath.mpf`` when ``dps`` is set); NaN where no landing was found
-    before ``t_max``.
+    landing; ``apex_time``, ``apex_height``, ``apex_x``: time, ``y`` (above
+    the ground) and ``x`` where ``vy = 0`` (``vy`` decreasing);
+    ``apex_speed``: the speed :math:`\|\mathbf v\|` there; ``impact_speed``,
+    ``impact_angle``: the speed and the angle of the velocity below the
+    horizontal at landing (degrees, negative when descending).  Arrays of the
+    batch shape (float64, or object arrays of ``mpmath.mpf`` when ``dps`` is
+    set); NaN where no landing was found before ``t_max``.
     """
 
     time: np.ndarray
     range: np.ndarray
     apex_time: np.ndarray
     apex_height: np.ndarray
+    apex_x: np.ndarray
+    apex_speed: np.ndarray
+    impact_speed: np.ndarray
+    impact_angle: np.ndarray
 
 
-def _flight_float(problem, rtol, order, t_max):
+def _flight_fields(land_t, land_x, apex_t, apex_y, apex_x, apex_vx, impact_vx, impact_vy, lib):
+    """The :class:`Flight` fields (as a list) from the event values; ``lib``
+    is numpy for float64 arrays, mpmath for one launch in mpmath numbers."""
+    if lib is np:
+        with np.errstate(invalid="ignore"):
+            speed = np.hypot(impact_vx, impact_vy)
+            angle = np.degrees(np.arctan2(impact_vy, impact_vx))
+        return [land_t, land_x, apex_t, apex_y, apex_x, np.abs(apex_vx), speed, angle]
+    nan = mpmath.nan
+    if land_t is None:
+        land = [nan, nan, nan, nan]
+    else:
+        land = [land_t, land_x, mpmath.hypot(impact_vx, impact_vy),
+                mpmath.degrees(mpmath.atan2(impact_vy, impact_vx))]
+    if apex_t is None:
+        apex = [nan, nan, nan, nan]
+    else:
+        apex = [apex_t, apex_y, apex_x, abs(apex_vx)]
+    return land[:2] + apex + land[2:]
+
+
+def _check_height(problem, height):
+    height = check.nonnegative("height", height, scalar=True)
+    if height and not problem.translation_invariant:
+        raise ValueError(f"height must be 0 for {type(problem).__name__}: its equations "
+                         f"depend on y, so the launch height is a parameter of the "
+                         f"problem itself, got height = {height!r}")
+    return height
+
+
+def _flight_float(problem, rtol, order, t_max, height, threads=None):
+    if _has_kernel(problem, None):
+        return _flight_kernel(problem, rtol, order, t_max, height, threads)
     launches = _Launches(problem)
     M = launches.M
+    launches.state[1] += height
     x0, y0, vx0, vy0 = launches.state
     if np.any(y0 < 0):
         raise ValueError("flight needs a launch at or above the ground y = 0")
-    apex_t = np.where(vy0 <= 0, 0.0, np.nan)
-    apex_h = np.where(vy0 <= 0, y0, np.nan)
-    grounded = (y0 == 0) & (vy0 <= 0)
-    land_t = np.where(grounded, 0.0, np.nan)
-    land_x = np.where(grounded, x0, np.nan)
+    nan = np.full(M, np.nan)
+    ev = {k: nan.copy() for k in ("land_t", "land_x", "apex_t", "apex_y", "apex_x",
+                                  "apex_vx", "impact_vx", "impact_vy")}
+    down = vy0 <= 0
+    ev["apex_t"][down], ev["apex_y"][down] = 0.0, y0[down]
+    ev["apex_x"][down] = x0[down]
+    ev["apex_vx"][down] = np.hypot(vx0, vy0)[down]
+    grounded = (y0 == 0) & down
+    ev["land_t"][grounded], ev["land_x"][grounded] = 0.0, x0[grounded]
+    ev["impact_vx"][grounded], ev["impact_vy"][grounded] = vx0[grounded], vy0[grounded]
 
     def on_step(lanes, t0, t1, Z, start, end):
         h = t1 - t0
         # apex: vy from > 0 to <= 0 inside the step
-        up = np.isnan(apex_t[lanes]) & (start[3] > 0) & (end[3] <= 0)
+        up = np.isnan(ev["apex_t"][lanes]) & (start[3] > 0) & (end[3] <= 0)
         if up.any():
             i = np.nonzero(up)[0]
             tau = _first_root(Z[:, 3, i], h[i])
-            apex_t[lanes[i]] = t0[i] + tau
-            apex_h[lanes[i]] = _evaluate(Z[:, 1:2, i], tau)[0]
+            at = _evaluate(Z[:, :, i], tau)
+            k = lanes[i]
+            ev["apex_t"][k] = t0[i] + tau
+            ev["apex_x"][k], ev["apex_y"][k], ev["apex_vx"][k] = at[0], at[1], at[2]
         # landing: airborne at the start, y <= 0 at the end
         airborne = (start[1] > 0) | ((start[1] == 0) & (start[3] > 0))
         hit = airborne & (end[1] <= 0)
@@ -920,17 +596,36 @@ def _flight_float(problem, rtol, order, t_max):
             i = np.nonzero(hit)[0]
             c = _deflated(Z[:, 1, i], start[1, i] == 0)
             tau = _first_root(c, h[i])
-            land_t[lanes[i]] = t0[i] + tau
-            land_x[lanes[i]] = _evaluate(Z[:, 0:1, i], tau)[0]
+            at = _evaluate(Z[:, :, i], tau)
+            k = lanes[i]
+            ev["land_t"][k] = t0[i] + tau
+            ev["land_x"][k], ev["impact_vx"][k], ev["impact_vy"][k] = at[0], at[2], at[3]
         return hit
 
     t_end = np.where(grounded, 0.0, np.inf if t_max is None else t_max)
     _march(launches, t_end, order, rtol, on_step)
-    missing = np.isnan(land_t)
+    missing = np.isnan(ev["land_t"])
     if missing.any():
         warnings.warn(f"{int(missing.sum())} of {M} launches did not land before "
                       f"t_max = {t_max}; their entries are NaN", RuntimeWarning, stacklevel=3)
-    return land_t, land_x, apex_t, apex_h
+        for k in ("land_x", "impact_vx", "impact_vy"):
+            ev[k][missing] = np.nan
+    return _flight_fields(*ev.values(), lib=np)
+
+
+def _flight_kernel(problem, rtol, order, t_max, height, threads):
+    from .kernels import quadratic as kernel
+    spec, ux0, uy0, y0 = _kernel_launches(problem, height)
+    out, status = kernel.run("flight", ux0, uy0, y0, spec["alpha"], spec["g"],
+                             spec["fluid_velocity"], rtol, order,
+                             t_max=math.inf if t_max is None else t_max, threads=threads)
+    not_landed = status == 3
+    if not_landed.any():
+        warnings.warn(f"{int(not_landed.sum())} of {status.size} launches did not land "
+                      f"before t_max = {t_max}; their entries are NaN", RuntimeWarning,
+                      stacklevel=3)
+    _report_failures(np.where(not_landed, 0, status), "flight")
+    return _flight_fields(*out, lib=np)
 
 
 # ---------------------------------------------------------------------------
@@ -953,15 +648,7 @@ def _mp_norm(cs):
 def _mp_step(problem, values, state, order, rtol):
     """Coefficients (lists per component of x, y, vx, vy) and step size of one
     mp step, at the current working precision."""
-    from .quadratic import QuadraticDrag
-    if type(problem) is QuadraticDrag:
-        Z, R = _quadratic_state_coefficients_mp(values["ux0"], values["uy0"], values["alpha"],
-                                                values["g"], problem.fluid_velocity,
-                                                state[0], state[1], order)
-    else:
-        series = problem._state_series(values, state[0], state[1])
-        Z = [series[name].coefficients(order) for name in STATE]
-        R = series["phi"].coefficients(order)
+    Z, R = problem._mp_state_coefficients(values, state[0], state[1], order)
     N = order
     h = mpmath.inf
     for group in ((Z[0], Z[1]), (Z[2], Z[3]), (R,)):
@@ -979,9 +666,11 @@ def _mp_march(problem, values, state, t_end, order, rtol, on_step):
     """Scalar analogue of :func:`_march` for one launch in mpmath."""
     restart = problem._restart_values
     t = mpmath.mpf(0)
+    branch = _ApexBranch(problem, state, mpmath)
     steps = 0
     while t < t_end:
         Z, h = _mp_step(problem, values, state, order, rtol)
+        h = branch.bound(t, h, Z)
         remaining = t_end - t
         if h == mpmath.inf:
             if remaining == mpmath.inf:
@@ -1057,42 +746,48 @@ def _first_root_mp(c, h):
     return tau
 
 
-def _flight_mp(problem, rtol, order, dps, t_max):
-    M = int(np.prod(problem.batch_shape, dtype=int)) if problem.batch_shape else 1
-    res = np.empty((4, M), dtype=object)
+def _flight_mp(problem, rtol, order, dps, t_max, height):
+    M = _batch_size(problem)
+    res = np.empty((8, M), dtype=object)
+    missing = 0
     with mpmath.workdps(dps):
         for i in range(M):
             values, state = _mp_state(problem, i if problem.batch_shape else None, dps)
+            state[1] += mpmath.mpf(height)
             x0, y0, vx0, vy0 = state
             if y0 < 0:
                 raise ValueError("flight needs a launch at or above the ground y = 0")
-            r = {"apex_t": None, "apex_h": None, "land_t": None, "land_x": None}
+            r = {"land": None, "apex": None}
             if vy0 <= 0:
-                r["apex_t"], r["apex_h"] = mpmath.mpf(0), y0
+                r["apex"] = (mpmath.mpf(0), x0, y0, mpmath.hypot(vx0, vy0))
             if y0 == 0 and vy0 <= 0:
-                r["land_t"], r["land_x"] = mpmath.mpf(0), x0
+                r["land"] = (mpmath.mpf(0), x0, vx0, vy0)
             else:
                 def on_step(t0, t1, Z, start, end):
                     h = t1 - t0
-                    if r["apex_t"] is None and start[3] > 0 and end[3] <= 0:
+                    if r["apex"] is None and start[3] > 0 and end[3] <= 0:
                         tau = _first_root_mp(Z[3], h)
-                        r["apex_t"], r["apex_h"] = t0 + tau, taylor.horner(Z[1], tau)
+                        at = [taylor.horner(c, tau) for c in Z]
+                        r["apex"] = (t0 + tau, at[0], at[1], at[2])
                     airborne = start[1] > 0 or (start[1] == 0 and start[3] > 0)
                     if airborne and end[1] <= 0:
                         c = Z[1][1:] + [0 * Z[1][0]] if start[1] == 0 else Z[1]
                         tau = _first_root_mp(c, h)
-                        r["land_t"], r["land_x"] = t0 + tau, taylor.horner(Z[0], tau)
+                        at = [taylor.horner(c, tau) for c in Z]
+                        r["land"] = (t0 + tau, at[0], at[2], at[3])
                         return True
                     return False
 
                 t_end = mpmath.inf if t_max is None else mpmath.mpf(t_max)
                 _mp_march(problem, values, state, t_end, order, rtol, on_step)
-            nan = mpmath.nan
-            res[:, i] = [nan if r[k] is None else r[k]
-                         for k in ("land_t", "land_x", "apex_t", "apex_h")]
-    if any(v is mpmath.nan or (isinstance(v, mpmath.mpf) and mpmath.isnan(v)) for v in res[0]):
-        warnings.warn(f"some launches did not land before t_max = {t_max}; their "
-                      f"entries are NaN", RuntimeWarning, stacklevel=3)
+            missing += r["land"] is None
+            land = r["land"] or (None,) * 4
+            apex = r["apex"] or (None,) * 4
+            res[:, i] = _flight_fields(land[0], land[1], apex[0], apex[2], apex[1], apex[3],
+                                       land[2], land[3], lib=mpmath)
+    if missing:
+        warnings.warn(f"{missing} of {M} launches did not land before t_max = {t_max}; "
+                      f"their entries are NaN", RuntimeWarning, stacklevel=3)
     return res
 
 
@@ -1100,16 +795,14 @@ def _flight_mp(problem, rtol, order, dps, t_max):
 # public API
 # ---------------------------------------------------------------------------
 def trajectory(problem, t, rtol: float = 1e-12, dps: int | None = None,
-               order: int | None = None):
+               order: int | None = None, threads: int | None = None):
     r"""The state ``(x, y, vx, vy)`` of ``problem`` at the times ``t``, for all
     ``t >= 0``, by analytic continuation of the paper's series.
 
     The first step is the paper's series about the launch (``eq:Phiterms``,
-    ``eq:u_x-terms``, ``eq:u_y-terms``, position by term-wise integration);
-    every further step re-expands about the state reached (see the module
-    docstring), with the step size from the last two coefficients so that the
-    local error stays below ``rtol`` (:func:`step_size`,
-    :meth:`ResolventStepper.step_size`).
+    ``eq:u_x-terms``, ``eq:u_y-terms``); every further step re-expands about
+    the state reached (see the module docstring), with step sizes that keep
+    the local error below ``rtol``.
 
     Parameters
     ----------
@@ -1126,7 +819,11 @@ def trajectory(problem, t, rtol: float = 1e-12, dps: int | None = None,
         arrays of ``mpmath.mpf``.
     order : int or None
         Truncation order of each step (``>= 4``); default :func:`resolvent_order`
-        for quadratic drag in float64, else :func:`default_order`.
+        on a compiled stepper, else :func:`default_order`.
+    threads : int or None
+        Threads of the compiled stepper (default: one per core); batches of at
+        most :data:`drag_series.kernels.quadratic.BLOCK` launches run in the
+        calling thread.
 
     Returns
     -------
@@ -1134,65 +831,82 @@ def trajectory(problem, t, rtol: float = 1e-12, dps: int | None = None,
 
     Notes
     -----
-    For :class:`~drag_series.quadratic.QuadraticDrag` in float64 the steps are
-    those of :class:`ResolventStepper` (the resolvent's series, the velocity as
-    the ratio of series, the position by Gauss-Legendre quadrature; default
-    order :func:`resolvent_order`).  Its node evaluation is one BLAS matrix
-    product per step; a multithreaded BLAS gains nothing on it, so
-    ``OPENBLAS_NUM_THREADS=1`` keeps the computation on one core.
+    Problems with a compiled stepper (:meth:`Problem.kernel_parameters`:
+    quadratic drag) run in float64 on :mod:`drag_series.kernels.quadratic`.
+    A launch it cannot compute gets NaN entries and a ``RuntimeWarning``
+    naming it; the other launches are unaffected.
     """
     t_in = check.times("t", t)
     if np.any(t_in < 0):
         raise ValueError(f"t must be >= 0, got min(t) = {t_in.min()!r}")
     dps = check.dps(dps)
     rtol = _check_rtol(rtol, dps)
-    order = _check_order(order, rtol, _uses_resolvent_stepper(problem, dps))
-    T, inverse = np.unique(t_in.ravel(), return_inverse=True)
+    order = _check_order(order, rtol, _has_kernel(problem, dps))
+    threads = _check_threads(threads)
+    shape = problem.batch_shape + t_in.shape
+    flat = t_in.ravel()
+    if flat.size and np.all(flat[1:] > flat[:-1]):
+        T, inverse = flat, None              # sorted and unique: no copy of the output
+    else:
+        T, inverse = np.unique(flat, return_inverse=True)
     if T.size == 0:
-        shape = problem.batch_shape + t_in.shape
         empty = np.empty(shape, dtype=float if dps is None else object)
         return tuple(empty.copy() for _ in range(4))
     if dps is None:
-        out = _trajectory_float(problem, T, rtol, order)
+        out = _trajectory_float(problem, T, rtol, order, threads)
     else:
         out = _trajectory_mp(problem, T, rtol, order, dps)
-    out = out[:, :, inverse.ravel()]
-    shape = problem.batch_shape + t_in.shape
+    if inverse is not None:
+        out = out[:, :, inverse.ravel()]
     return tuple(out[c].reshape(shape) for c in range(4))
 
 
+def _check_threads(threads):
+    if threads is None:
+        return None
+    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
+        raise ValueError(f"threads must be a positive integer or None, got {threads!r}")
+    return int(threads)
+
+
 def flight(problem, rtol: float = 1e-12, dps: int | None = None, order: int | None = None,
-           t_max: float | None = None) -> Flight:
+           t_max: float | None = None, height: float = 0.0,
+           threads: int | None = None) -> Flight:
     r"""Landing and apex of every launch, from the continued series.
 
-    The flight is continued step by step as in :func:`trajectory` until it
-    lands.  Inside the step where ``vy`` changes sign from ``> 0`` to ``<= 0``
-    the apex is the root of the step's polynomial ``vy(t)``; inside the step
-    where ``y`` changes from ``> 0`` (or from ``0`` with ``vy > 0``, the launch
-    from the ground) to ``<= 0`` the landing is the root of the polynomial
-    ``y(t)`` (divided by ``t - t_k`` when ``y(t_k) = 0``).  Roots by Newton's
-    method safeguarded by bisection, to working precision; no sampling.
+    The launch is from :math:`(0, h)`, ``h = height >= 0`` above the ground
+    :math:`y = 0`.  The flight is continued step by step as in
+    :func:`trajectory` until it lands.  Inside the step where ``vy`` changes
+    sign from ``> 0`` to ``<= 0`` the apex is the root of ``vy`` of the step;
+    inside the step where ``y`` changes from ``> 0`` (or from ``0`` with
+    ``vy > 0``, the launch from the ground) to ``<= 0`` the landing is the
+    root of ``y`` of the step.  Roots by Newton's method safeguarded by
+    bisection, to working precision; no sampling.
 
     Conventions: a launch with ``vy0 <= 0`` has its apex at ``t = 0``
-    (``apex_height = y0``); a launch from the ground (``y0 = 0``) with
-    ``vy0 <= 0`` lands at ``t = 0`` (``time = 0``, ``range = x0``).  Launches
-    that have not landed by ``t_max`` (e.g. in an updraft stronger than the
-    terminal velocity) get NaN entries and a ``RuntimeWarning``; without
-    ``t_max`` such a launch raises ``RuntimeError`` after 100,000 steps.
+    (``apex_height = height``); a launch from the ground with ``vy0 <= 0``
+    lands at ``t = 0``.  Launches that have not landed by ``t_max`` (e.g. in
+    an updraft stronger than the terminal velocity) get NaN entries and a
+    ``RuntimeWarning``; without ``t_max`` such a launch is given up after
+    100,000 steps (NaN and a warning on a compiled stepper, else
+    ``RuntimeError``).  ``height`` must be 0 for problems whose equations
+    depend on ``y`` (:class:`~drag_series.shear.ShearFlow`: its ``y0``).
 
     Returns a :class:`Flight` of arrays of the batch shape.
     """
     dps = check.dps(dps)
     rtol = _check_rtol(rtol, dps)
-    order = _check_order(order, rtol)
+    order = _check_order(order, rtol, _has_kernel(problem, dps))
+    threads = _check_threads(threads)
+    height = _check_height(problem, height)
     if t_max is not None:
         t_max = check.real_scalar("t_max", t_max)
         if not t_max > 0:
             raise ValueError(f"t_max must be > 0, got {t_max!r}")
     if dps is None:
-        parts = _flight_float(problem, rtol, order, t_max)
+        parts = _flight_float(problem, rtol, order, t_max, height, threads)
     else:
-        parts = _flight_mp(problem, rtol, order, dps, t_max)
+        parts = _flight_mp(problem, rtol, order, dps, t_max, height)
     shape = problem.batch_shape
 
     def finish(part):
@@ -1205,13 +919,15 @@ def flight(problem, rtol: float = 1e-12, dps: int | None = None, order: int | No
 def reference_flight(problem, t_max: float = 100.0, rtol: float = 1e-12,
                      atol: float = 1e-14) -> Flight:
     """Landing and apex by DOP853 event location on the ORIGINAL equations of
-    motion (:func:`drag_series.reference.flight_events`), as a :class:`Flight`:
-    the independent check of :func:`flight`, with the same conventions.
-    Raises ``ValueError`` if a launch does not land by ``t_max``."""
+    motion (:func:`drag_series.reference.flight_events`), as a :class:`Flight`
+    (the fields that event location gives: time, range, apex time and height;
+    the others NaN): the independent check of :func:`flight`, with the same
+    conventions.  Raises ``ValueError`` if a launch does not land by ``t_max``."""
     from .reference import flight_events
     ev = flight_events(problem, t_max=t_max, rtol=rtol, atol=atol)
     scalar = problem.batch_shape == ()
-    fields = (ev.time, ev.range, ev.apex_time, ev.apex_height)
+    nan = np.full(np.shape(ev.time), np.nan)
+    fields = (ev.time, ev.range, ev.apex_time, ev.apex_height, nan, nan, nan, nan)
     return Flight(*(np.float64(f) if scalar else f for f in fields))
 
 
@@ -1223,23 +939,33 @@ def step_times(problem, t_end: float, rtol: float = 1e-12, order: int | None = N
     Returns one array for a single launch, a list of arrays for a batch.
     """
     rtol = _check_rtol(rtol, None)
-    order = _check_order(order, rtol, _uses_resolvent_stepper(problem, None))
+    order = _check_order(order, rtol, _has_kernel(problem, None))
     t_end = check.real_scalar("t_end", t_end)
     if not t_end > 0:
         raise ValueError(f"t_end must be > 0, got {t_end!r}")
-    M = int(np.prod(problem.batch_shape, dtype=int)) if problem.batch_shape else 1
-    times = [[0.0] for _ in range(M)]
-
-    def record(lanes, t1):
-        for lane, t in zip(lanes, t1):
-            times[lane].append(float(t))
-
-    if _uses_resolvent_stepper(problem, None):
-        _trajectory_resolvent(problem, np.array([t_end]), rtol, order, record=record)
+    M = _batch_size(problem)
+    if _has_kernel(problem, None):
+        from .kernels import quadratic as kernel
+        spec, ux0, uy0, y0 = _kernel_launches(problem)
+        capacity = 64
+        while True:
+            _, status, record = kernel.run("trajectory", ux0, uy0, y0, spec["alpha"],
+                                           spec["g"], spec["fluid_velocity"], rtol, order,
+                                           T=np.array([t_end]), record_steps=capacity)
+            _report_failures(status, "step_times")
+            if np.all(np.isnan(record[:, -1])) or capacity >= kernel.MAX_STEPS:
+                break
+            capacity *= 8
+        out = [np.concatenate([[0.0], r[np.isfinite(r)]]) for r in record]
     else:
-        _march(_Launches(problem), t_end, order, rtol,
-               lambda lanes, t0, t1, Z, start, end: record(lanes, t1))
-    out = [np.array(t) for t in times]
+        times = [[0.0] for _ in range(M)]
+
+        def record_step(lanes, t0, t1, Z, start, end):
+            for lane, t in zip(lanes, t1):
+                times[lane].append(float(t))
+
+        _march(_Launches(problem), t_end, order, rtol, record_step)
+        out = [np.array(t) for t in times]
     return out if problem.batch_shape else out[0]
 
 

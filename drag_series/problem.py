@@ -172,20 +172,42 @@ class Problem:
 
     # -- beyond the radius: continuation by re-expansion (drag_series.continuation) --
     def trajectory(self, t, rtol: float = 1e-12, dps: int | None = None,
-                   order: int | None = None):
+                   order: int | None = None, threads: int | None = None):
         """``(x, y, vx, vy)`` at the times ``t >= 0`` (any shape), for the whole
         flight, by re-expanding the series along the motion; shape
         ``batch + shape(t)``.  Float64 arrays, or object arrays of mpmath
         numbers when ``dps`` is set.  See :func:`drag_series.continuation.trajectory`."""
         from . import continuation
-        return continuation.trajectory(self, t, rtol=rtol, dps=dps, order=order)
+        return continuation.trajectory(self, t, rtol=rtol, dps=dps, order=order,
+                                       threads=threads)
 
     def flight(self, rtol: float = 1e-12, dps: int | None = None, order: int | None = None,
-               t_max: float | None = None):
-        """Landing time and range, apex time and height (landing at ``y = 0``);
-        see :func:`drag_series.continuation.flight`."""
+               t_max: float | None = None, height: float = 0.0, threads: int | None = None):
+        """Landing, apex and impact of the launch from height ``height`` above
+        the ground ``y = 0``; see :func:`drag_series.continuation.flight`."""
         from . import continuation
-        return continuation.flight(self, rtol=rtol, dps=dps, order=order, t_max=t_max)
+        return continuation.flight(self, rtol=rtol, dps=dps, order=order, t_max=t_max,
+                                   height=height, threads=threads)
+
+    # -- the drivers' protocol ---------------------------------------------------------
+    #: whether the equations are independent of the position (then a launch
+    #: height is a shift of y; :func:`drag_series.continuation.flight`)
+    translation_invariant = False
+
+    def kernel_parameters(self):
+        """The data of a compiled float64 stepper for this problem
+        (:mod:`drag_series.kernels`), or None: then the float64 drivers use the
+        lazy engine through :meth:`_state_series`."""
+        return None
+
+    def _mp_state_coefficients(self, values: dict, x0, y0, order: int):
+        r"""Coefficient lists ``(Z, R)`` of one step in mpmath numbers: ``Z`` the
+        four lists of ``x, y, vx, vy``, ``R`` that of :math:`\phi` (hook of the
+        continuation's ``dps`` path; default: the lazy engine on
+        :meth:`_state_series`)."""
+        series = self._state_series(values, x0, y0)
+        return ([series[name].coefficients(order) for name in ("x", "y", "vx", "vy")],
+                series["phi"].coefficients(order))
 
     def _restart_values(self, values: dict, state) -> dict:
         """Parameter values of the launch that starts from ``state = (x, y, vx, vy)``.

@@ -22,6 +22,7 @@ computed by the power-series engine from that equation as written.
 """
 from __future__ import annotations
 
+import mpmath
 import numpy as np
 import sympy
 
@@ -55,17 +56,68 @@ def resolvent_phi(ux0, uy0, alpha, g, u0=None) -> Series:
         alpha * sqrt(ux0 ** 2 + (uy0 - g * Phi) ** 2, s0=u0), zero + 1), zero))
 
 
+def _mp_dot(a, b, lo, hi, n):
+    r""":math:`\sum_{k=lo}^{hi} a_k b_{n-k}` for lists of mpf (``mpmath.fdot``),
+    the sum of the engine's recurrences (``taylor._dot``)."""
+    if hi < lo:
+        return mpmath.mpf(0)
+    return mpmath.fdot(a[lo:hi + 1], b[n - hi:n - lo + 1][::-1])
+
+
+def state_coefficients_mp(ux0, uy0, alpha, g, fluid_velocity, x0, y0, order):
+    r"""Taylor coefficients of one step of quadratic drag for one launch in
+    mpmath numbers (lists): :math:`\Phi` from its resolvent equation by the
+    engine's square-root recurrence (``eq:basicproblemreducephi``), then
+    :math:`u_x = u_{x,0}/\phi`, :math:`u_y = (u_{y,0}-g\Phi)/\phi` by Taylor
+    division, :math:`v = u + V` and the position by term-wise integration;
+    the sums by ``mpmath.fdot`` (four times faster than the engine's Python
+    loop at 30 digits).  Returns the four coefficient lists of
+    ``(x, y, vx, vy)`` and that of :math:`\phi`."""
+    N = order
+    dot = _mp_dot
+    zero = mpmath.mpf(0)
+    W = [zero] * (N + 2)
+    S = [zero] * N
+    psi = [zero] * (N + 1)
+    UX = [zero] * (N + 1)
+    UY = [zero] * (N + 1)
+    W[0], W[1] = uy0, -g
+    S[0] = s0 = mpmath.hypot(ux0, uy0)
+    inv2s0 = 1 / (2 * s0)
+    W[2] = -g * alpha * s0 / 2
+    psi[0], psi[1] = mpmath.mpf(-1), 2 * W[2] / g
+    UX[0], UY[0] = ux0, uy0
+    for n in range(1, N + 1):
+        if n <= N - 1:
+            S[n] = (dot(W, W, 0, n, n) - dot(S, S, 1, n - 1, n)) * inv2s0
+            W[n + 2] = -g * alpha * S[n] / ((n + 1) * (n + 2))
+            psi[n + 1] = (n + 2) * W[n + 2] / g
+        UX[n] = dot(psi, UX, 1, n, n)
+        UY[n] = dot(psi, UY, 1, n, n) + W[n]
+    Vx, Vy = fluid_velocity
+    vx = [UX[0] + Vx] + UX[1:]
+    vy = [UY[0] + Vy] + UY[1:]
+    x = [x0] + [vx[n - 1] / n for n in range(1, N + 1)]
+    y = [y0] + [vy[n - 1] / n for n in range(1, N + 1)]
+    return [x, y, vx, vy], [-p for p in psi]
+
+
+
 class UniformFluidProblem(Problem):
     r"""Base of the problems in a uniform fluid whose resolvent is :math:`\Phi`
     (quadratic drag and power-law plus linear drag): the launch data
     ``ux0, uy0, g, fluid_velocity``, the original state, and the recovery of
     :math:`\Phi, \phi` from a solution of the original equations."""
 
-    def _set_launch(self, ux0, uy0, g, fluid_velocity):
-        """Validate and store the launch data shared by these problems."""
+    #: the equations do not depend on the position: a launch height is a shift of y
+    translation_invariant = True
+
+    def _set_launch(self, ux0, uy0, g, fluid_velocity, horizontal_required=True):
+        """Validate and store the launch data shared by these problems
+        (``horizontal_required``: the paper's ``ux0 > 0``)."""
         ux0 = check.real_array("ux0", ux0)
         uy0 = check.real_array("uy0", uy0)
-        if not np.all(ux0 > 0):
+        if horizontal_required and not np.all(ux0 > 0):
             raise ValueError(
                 f"ux0 must be > 0 (the paper's condition eq:initcond_ux; ux0 = 0 is "
                 f"purely vertical motion), got {ux0!r}")
@@ -84,11 +136,13 @@ class UniformFluidProblem(Problem):
         class's constructor."""
         v0 = check.nonnegative("v0", v0)
         angle = check.real_array("angle_deg", angle_deg)
-        if not np.all((angle > -90) & (angle < 90)):
-            raise ValueError(f"angle_deg must lie in (-90, 90), got {angle_deg!r}")
-        rad = np.deg2rad(angle)
+        if not np.all((angle >= -90) & (angle <= 90)):
+            raise ValueError(f"angle_deg must lie in [-90, 90], got {angle_deg!r}")
+        # exact at the vertical (np.cos(pi/2) is 6e-17, not 0)
+        cos = np.where(np.abs(angle) == 90, 0.0, np.cos(np.deg2rad(angle)))
+        sin = np.sin(np.deg2rad(angle))
         Vx, Vy = fluid_velocity
-        return cls(v0 * np.cos(rad) - Vx, v0 * np.sin(rad) - Vy, *args,
+        return cls(v0 * cos - Vx, v0 * sin - Vy, *args,
                    fluid_velocity=fluid_velocity, **kwargs)
 
     def initial_state(self):
@@ -155,7 +209,11 @@ class QuadraticDrag(UniformFluidProblem):
     ux0, uy0 : float or array of shape (M,)
         Initial velocity relative to the fluid, :math:`\mathbf u_0 = \mathbf v_0 - \mathbf V`
         (``eq:basicproblemivxcomp``, ``eq:basicproblemivycomp``).  The paper
-        requires ``ux0 > 0`` (``eq:initcond_ux``).
+        requires ``ux0 > 0`` (``eq:initcond_ux``); here any real ``ux0`` is
+        accepted: ``ux0 = 0`` is the vertical motion, ``ux0 < 0`` its mirror
+        image (the resolvent depends on ``ux0**2`` only).  The paper's series
+        (:meth:`series`, :meth:`coefficients`) needs ``|u0| > 0``;
+        :meth:`trajectory` and :meth:`flight` take any launch.
     alpha : float
         Drag constant :math:`\alpha = \tfrac12 C_d \varrho A / m_p >= 0`.
     g : float
@@ -179,8 +237,21 @@ class QuadraticDrag(UniformFluidProblem):
     _parameter_names = ("ux0", "uy0", "alpha", "g")
 
     def __init__(self, ux0, uy0, alpha=1.0, g=1.0, fluid_velocity=(0.0, 0.0)):
-        self._set_launch(ux0, uy0, g, fluid_velocity)
+        self._set_launch(ux0, uy0, g, fluid_velocity, horizontal_required=False)
         self.alpha = check.nonnegative("alpha", alpha, scalar=True)
+
+    # -- the drivers' protocol ---------------------------------------------------------
+    def kernel_parameters(self):
+        """The data of the compiled float64 stepper
+        (:mod:`drag_series.kernels.quadratic`), which integrates exactly this
+        problem: quadratic drag in a uniform fluid.  A subclass that changes
+        the equations of motion must return None (or its own kernel's data)."""
+        return {"ux0": self.ux0, "uy0": self.uy0, "alpha": float(self.alpha),
+                "g": float(self.g), "fluid_velocity": self.fluid_velocity}
+
+    def _mp_state_coefficients(self, values, x0, y0, order):
+        return state_coefficients_mp(values["ux0"], values["uy0"], values["alpha"],
+                                     values["g"], self.fluid_velocity, x0, y0, order)
 
     @classmethod
     def from_launch(cls, v0, angle_deg, alpha=1.0, g=1.0, fluid_velocity=(0.0, 0.0)):
@@ -190,6 +261,11 @@ class QuadraticDrag(UniformFluidProblem):
 
     # -- the resolvent equation --------------------------------------------------------
     def _resolvent(self, ux0, uy0, alpha, g, u0=None):
+        if u0 is None and np.any(np.hypot(np.asarray(ux0, dtype=float),
+                                          np.asarray(uy0, dtype=float)) == 0):
+            raise ValueError("the paper's series needs a launch speed |u0| > 0 relative to "
+                             "the fluid (its resolvent equation has a square root of |u|^2); "
+                             "got ux0 = uy0 = 0; use trajectory() or flight()")
         return resolvent_phi(ux0, uy0, alpha, g, u0)
 
     symbols = SYMBOLS

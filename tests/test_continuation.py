@@ -42,50 +42,14 @@ def dop853_events(problem):
 # ---------------------------------------------------------------------------
 # the recurrences of one step
 # ---------------------------------------------------------------------------
-def test_dot_rows_is_the_engines_sum():
-    """dot_rows over 2-D arrays gives the same sums as the engine's
-    mul_coefficient and div_coefficient (which loop over k in Python)."""
-    rng = np.random.default_rng(1)
-    a, b = rng.standard_normal((12, 7)), rng.standard_normal((12, 7))
-    b[0] += 3.0
-    for n in range(12):
-        # summation order differs (einsum vs loop): rounding only
-        np.testing.assert_allclose(C.dot_rows(a, b, 0, n, n), T.mul_coefficient(a, b, n),
-                                   rtol=1e-13, atol=1e-13)
-    q = T.divide(list(a), list(b))
-    for n in range(1, 12):
-        mine = (a[n] - C.dot_rows(b, np.array(q), 1, n, n)) / b[0]
-        np.testing.assert_allclose(mine, q[n], rtol=1e-12, atol=1e-12)  # rounding only
-
-
-@pytest.mark.parametrize("fluid", [(0.0, 0.0), (0.4, -0.3)])
-def test_fast_kernel_equals_lazy_engine(fluid):
-    """The vectorized kernel of quadratic drag gives the lazy engine's
-    coefficients of (x, y, vx, vy) and phi; its phi is the derivative of the
-    paper's series of Phi."""
-    p = ds.QuadraticDrag(np.array([0.3, 1.0, 2.5]), np.array([2.0, -0.5, 0.7]),
-                         alpha=1.3, g=0.8, fluid_velocity=fluid)
-    values = {k: np.broadcast_to(v, (3,)).astype(float) for k, v in p._values().items()}
-    x0, y0 = np.array([0.0, 1.0, -2.0]), np.array([0.5, 0.0, 3.0])
-    Z1, R1 = C.quadratic_state_coefficients(p.ux0, p.uy0, 1.3, 0.8, fluid, x0, y0, 20)
-    Z2, R2 = C.state_coefficients(p, values, x0, y0, 20)
-    scale = np.abs(Z2).max(axis=(1,))[:, None, :] + 1e-300
-    # symmetric halving of sum w_k w_{n-k} - s_k s_{n-k} reorders the sums: rounding only
-    assert np.max(np.abs(Z1 - Z2) / scale) < 1e-12
-    # R is phi = dPhi/dt: phi_n = (n+1) a_{n+1} with a_n the paper's coefficients
-    phi = p.coefficients(21)[:, 1:] * np.arange(1, 22)
-    np.testing.assert_allclose(R1[:, 0].T, phi, rtol=1e-12, atol=1e-15)  # rounding only
-    np.testing.assert_allclose(R2[:, 0].T, phi, rtol=1e-13, atol=1e-15)  # rounding only
-
-
 def test_mp_kernel_equals_lazy_engine():
+    """The mpmath recurrence of quadratic drag (the dps path) gives the lazy
+    engine's coefficients of (x, y, vx, vy) and phi."""
     p = ds.QuadraticDrag(0.7, 1.1, alpha=1.2, g=0.9, fluid_velocity=(0.1, 0.2))
     with mpmath.workdps(30):
         values = {k: mpmath.mpf(float(v)) for k, v in p._values().items()}
         x0, y0 = mpmath.mpf(1) / 3, mpmath.mpf(0)
-        Z1, R1 = C._quadratic_state_coefficients_mp(
-            values["ux0"], values["uy0"], values["alpha"], values["g"], p.fluid_velocity,
-            x0, y0, 25)
+        Z1, R1 = p._mp_state_coefficients(values, x0, y0, 25)
         series = p._state_series(values, x0, y0)
         for comp, name in zip(Z1, C.STATE):
             for a, b in zip(comp, series[name].coefficients(25)):
@@ -359,45 +323,41 @@ def test_steps_are_shortest_at_the_apex_of_steep_launches(v0, angle):
 
 
 # ---------------------------------------------------------------------------
-# the float64 path of quadratic drag: the resolvent's series, the velocity as
-# the ratio of series, the position by Gauss-Legendre quadrature
+# the compiled float64 stepper of quadratic drag: the resolvent's series, the
+# velocity as the ratio of series, the position by Gauss-Legendre quadrature
 # ---------------------------------------------------------------------------
 def test_resolvent_coefficients_are_the_papers_resolvent():
-    """omega = (uy0 - g Phi) / s0 with Phi from the lazy engine's resolvent
-    (eq:basicproblemreducephi, taylor.sqrt and mul), launch by launch."""
+    """The compiled stepper's coefficients: omega = (uy0 - g Phi) / s0 with Phi
+    from the lazy engine's resolvent (eq:basicproblemreducephi, taylor.sqrt and
+    mul), in the time unit s0 / (g + alpha s0^2), launch by launch."""
+    from drag_series.kernels import quadratic as K
     from drag_series.quadratic import resolvent_phi
-    ux0 = np.array([0.3, 1.0, 2.5])
-    uy0 = np.array([-0.7, 0.4, 2.0])
+    ux0 = np.array([0.3, 1.0, 2.5, 0.0, -0.4])
+    uy0 = np.array([-0.7, 0.4, 2.0, 1.5, 0.2])
     alpha, g, N = 1.3, 0.8, 18
-    W, s0 = C.resolvent_coefficients(ux0, uy0, alpha, g, N)
-    assert W.shape == (N + 2, 3)
-    np.testing.assert_allclose(s0, np.hypot(ux0, uy0), rtol=1e-15)
-    for i in range(3):
+    W, unit = K.resolvent_coefficients(ux0, uy0, alpha, g, N)
+    assert W.shape == (N + 2, 5)
+    s0 = np.hypot(ux0, uy0)
+    np.testing.assert_allclose(unit, s0 / (g + alpha * s0 ** 2), rtol=1e-15)
+    for i in range(5):
         Phi = np.array(resolvent_phi(ux0[i], uy0[i], alpha, g).coefficients(N + 1), dtype=float)
         want = -g * Phi
         want[0] += uy0[i]
-        want /= np.hypot(ux0[i], uy0[i])
+        want *= unit[i] ** np.arange(N + 2) / s0[i]
         # summation orders differ (half sums vs the engine's loop): rounding only
         np.testing.assert_allclose(W[:, i], want, rtol=1e-11, atol=1e-14 * np.abs(want).max())
 
 
 @pytest.mark.parametrize("v0, angle, fluid", [(1.0, 60.0, (0.0, 0.0)), (3.0, 80.0, (0.0, 0.0)),
                                               (1.5, 45.0, (-0.5, 0.2)), (0.5, -30.0, (0.0, 0.0))])
-def test_one_resolvent_step_against_mpmath_odefun(v0, angle, fluid):
-    """One step of ResolventStepper, at a third of the step and at its end,
-    against mpmath odefun (25 digits) on the ORIGINAL equations (x, y, vx, vy):
-    the local error is a tenth of rtol or less (measured: up to 2e-14)."""
+def test_one_step_against_mpmath_odefun(v0, angle, fluid):
+    """The first step of the compiled stepper, at a third of the step and at
+    its end, against mpmath odefun (25 digits) on the ORIGINAL equations
+    (x, y, vx, vy): the local error is a tenth of rtol or less."""
     p = ds.QuadraticDrag.from_launch(v0, angle, alpha=1.1, g=0.9, fluid_velocity=fluid)
-    N = C.resolvent_order(1e-12)
-    st = C.ResolventStepper(p.alpha, p.g, p.fluid_velocity, N, 1e-12)
-    ux, uy = np.atleast_1d(p.ux0), np.atleast_1d(p.uy0)
-    W, s0 = st.coefficients(ux, uy)
-    h = st.step_size(W, s0)
-    assert np.all(st.step_size(W) >= h)          # the quadrature bound only shortens
-    taus = np.array([h[0] / 3, h[0]])
-    state = np.array([[0.0, 0.0], [0.0, 0.0], [ux[0]] * 2, [uy[0]] * 2])
-    got = st.advance(np.repeat(W, 2, axis=1), np.repeat(s0, 2), state, taus)
-    got[2:] += np.array(fluid)[:, None]
+    h = C.step_times(p, 50.0)[1]
+    taus = np.array([h / 3, h])
+    got = np.array(p.trajectory(taus))
     ref = ds.reference.solve(p, taus, method="mpmath", dps=25)
     want = np.array([ref.x, ref.y, ref.vx, ref.vy], dtype=float)
     assert close(got, want, 0) < 1e-13
@@ -409,7 +369,7 @@ LAUNCHES_30 = [(1.0, 60.0, (0.0, 0.0), 3.0), (3.0, 80.0, (0.0, 0.0), 4.0),
 
 
 @pytest.mark.parametrize("v0, angle, fluid, t_end", LAUNCHES_30)
-def test_resolvent_trajectory_against_the_30_digit_continuation(v0, angle, fluid, t_end):
+def test_trajectory_against_the_30_digit_continuation(v0, angle, fluid, t_end):
     """Samples inside steps (a quadrature to each sample time) and at step ends
     agree with the dps=30 continuation (the full state series with Taylor
     division, a different kernel, checked against odefun elsewhere) to 2e-13
@@ -424,7 +384,7 @@ def test_resolvent_trajectory_against_the_30_digit_continuation(v0, angle, fluid
             assert close(g_, w, 0) < 2e-13
 
 
-def test_resolvent_path_without_drag_is_the_parabola():
+def test_trajectory_without_drag_is_the_parabola():
     """alpha = 0: the resolvent is a polynomial (one step to the end), the
     quadrature of a constant is exact."""
     p = ds.QuadraticDrag(2.0, 3.0, alpha=0.0, g=9.81)
@@ -436,17 +396,21 @@ def test_resolvent_path_without_drag_is_the_parabola():
     np.testing.assert_allclose(vy, 3.0 - 9.81 * t, rtol=1e-14, atol=1e-14)
 
 
-def test_work_queue_refill_and_compaction(monkeypatch):
-    """A work queue of 5 lanes for 37 launches (lanes refilled as launches
-    finish, then dropped) gives the same as one block of 37 lanes."""
+def test_work_queue_blocks_and_threads():
+    """A batch runs through a work queue of lanes in blocks of launches, in
+    parallel threads: every launch gets the same numbers as alone, whatever
+    the number of threads (each launch is computed by one lane, in order)."""
+    from drag_series.kernels import quadratic as K
     rng = np.random.default_rng(7)
-    p = ds.QuadraticDrag.from_launch(rng.uniform(0.5, 3.0, 37), rng.uniform(10.0, 80.0, 37))
+    M = 2 * K.BLOCK + 37
+    p = ds.QuadraticDrag.from_launch(rng.uniform(0.5, 3.0, M), rng.uniform(10.0, 80.0, M))
     t = np.array([0.3, 0.9, 1.5])
-    one = np.stack(p.trajectory(t))
-    monkeypatch.setattr(C, "CHUNK", 5)
-    queued = np.stack(p.trajectory(t))
-    np.testing.assert_allclose(queued, one, rtol=1e-13, atol=1e-15)   # BLAS block sizes: rounding
-    assert queued.shape == (4, 37, 3)
+    one = np.stack(p.trajectory(t, threads=1))
+    two = np.stack(p.trajectory(t, threads=2))
+    assert one.shape == (4, M, 3)
+    np.testing.assert_array_equal(one, two)
+    for i in (0, 1, K.BLOCK, M - 1):
+        np.testing.assert_array_equal(np.stack(p.launch(i).trajectory(t)), one[:, i])
 
 
 def test_resolvent_order():
@@ -458,7 +422,7 @@ def test_resolvent_order():
 
 
 @pytest.mark.parametrize("v0", [10.0, 30.0, 100.0])
-def test_resolvent_trajectory_of_fast_launches(v0):
+def test_trajectory_of_fast_launches(v0):
     """Launches far above the terminal speed: the velocity (a ratio) has a pole
     at the backward blow-up of the speed, ~1/(alpha v0) before the start, which
     the resolvent's series does not see; the quadrature bound of the step keeps
@@ -473,7 +437,7 @@ def test_resolvent_trajectory_of_fast_launches(v0):
             assert close(g_, w, 0) < 2e-13
 
 
-def test_resolvent_trajectory_random_launches():
+def test_trajectory_random_launches():
     """Random launches (speeds 0.01..100 v_t, angles -89..89 degrees, wind, alpha
     and g from 0.1 to 10) at random times up to 5/sqrt(alpha g), against the
     30-digit continuation (measured worst: 7e-14 of the largest |component|)."""
@@ -482,8 +446,6 @@ def test_resolvent_trajectory_random_launches():
         v0, angle = 10 ** rng.uniform(-2, 2), rng.uniform(-89, 89)
         wind = tuple(rng.uniform(-1, 1, 2)) if i % 3 == 0 else (0.0, 0.0)
         alpha, g = 10 ** rng.uniform(-1, 1), 10 ** rng.uniform(-1, 1)
-        if v0 * np.cos(np.radians(angle)) - wind[0] <= 0:
-            continue                      # ux0 > 0 is the paper's condition
         p = ds.QuadraticDrag.from_launch(v0, angle, alpha=alpha, g=g, fluid_velocity=wind)
         t = np.sort(rng.uniform(0, 5.0 / np.sqrt(alpha * g), 7))
         with mpmath.workdps(30):

@@ -41,7 +41,6 @@ def test_terminal_velocity_is_the_fixed_point_of_the_equations():
     (dict(speed=10.0, angle_deg=30), "missing"),
     (dict(speed=10.0, angle_deg=30, mass=1.0, diameter=0.1), "drag_coefficient"),
     (dict(speed=10.0, angle_deg=30, terminal_velocity=3, mass=1.0), "not both"),
-    (dict(speed=10.0, angle_deg=60, terminal_velocity=30, wind=(6.0, 0.0)), "ux0"),
     (dict(speed=10.0, angle_deg=60, terminal_velocity=30, wind=(0.0, np.nan)), "wind"),
     (dict(speed=10.0, angle_deg=60, terminal_velocity=30, g=0.0), "g"),
 ])

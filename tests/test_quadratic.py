@@ -138,9 +138,6 @@ def test_fluid_velocity_absolute_quantities(partial_sum_vs_dop853):
 
 
 @pytest.mark.parametrize("kwargs, match", [
-    (dict(ux0=0.0, uy0=1.0), "ux0 must be > 0"),
-    (dict(ux0=-1.0, uy0=1.0), "ux0 must be > 0"),
-    (dict(ux0=np.array([1.0, -0.1]), uy0=0.0), "ux0 must be > 0"),
     (dict(ux0=np.nan, uy0=1.0), "ux0 must be finite"),
     (dict(ux0=1.0, uy0=np.inf), "uy0 must be finite"),
     (dict(ux0=1.0, uy0=1.0, alpha=-0.1), "alpha must be >= 0"),
@@ -151,6 +148,17 @@ def test_fluid_velocity_absolute_quantities(partial_sum_vs_dop853):
 def test_bad_input(kwargs, match):
     with pytest.raises(ValueError, match=match):
         ds.QuadraticDrag(**kwargs)
+
+
+def test_vertical_and_mirrored_launches_are_accepted():
+    """ux0 = 0 (vertical) and ux0 < 0 (the mirror image) are launches of quadratic
+    drag; the paper's series needs |u0| > 0 and says so."""
+    for ux0 in (0.0, -1.0, np.array([1.0, -0.1])):
+        ds.QuadraticDrag(ux0, 1.0)
+    mirrored = ds.QuadraticDrag(-0.6, 0.8).coefficients(8)
+    np.testing.assert_array_equal(mirrored, ds.QuadraticDrag(0.6, 0.8).coefficients(8))
+    with pytest.raises(ValueError, match=r"\|u0\| > 0"):
+        ds.QuadraticDrag(0.0, 0.0).coefficients(5)
 
 
 def test_bad_order_and_dps():
@@ -164,7 +172,7 @@ def test_bad_order_and_dps():
         with pytest.raises(ValueError, match="dps must be an integer"):
             p.coefficients(5, dps=dps)
     with pytest.raises(ValueError, match="angle_deg must lie in"):
-        ds.QuadraticDrag.from_launch(1.0, 90.0)
+        ds.QuadraticDrag.from_launch(1.0, 90.5)
     with pytest.raises(ValueError, match="v0 must be >= 0"):
         ds.QuadraticDrag.from_launch(-1.0, 30.0)
     with pytest.raises(ValueError, match="t must be finite"):

@@ -1,0 +1,624 @@
+r"""The float64 stepper of quadratic drag, compiled with numba.
+
+One step about :math:`t_k` computes the paper's resolvent only.  In units of a
+speed scale :math:`c` (:math:`c = s_0 = \|\mathbf u(t_k)\|`, or 1 when the
+relative velocity vanishes),
+
+.. math::
+    \omega(\tau) = \frac{u_{y,k} - g\Phi(\tau)}{c},\qquad
+    \ddot\omega = -\alpha g\,\sigma,\qquad
+    \sigma = \sqrt{\beta^2 + \omega^2},\qquad \beta = u_{x,k}/c,
+
+which is the paper's resolvent equation
+:math:`\ddot\Phi = \alpha\sqrt{u_{x,0}^2 + (u_{y,0}-g\Phi)^2}` restarted at
+:math:`t_k` (``eq:basicproblemreducephi``).  The coefficients follow from the
+engine's square-root recurrence (:func:`drag_series.taylor.sqrt_coefficient`)
+with :math:`\sigma_0 = s_0/c = 1`,
+:math:`\sigma_n = \sum_{k\le n/2}\omega_k\omega_{n-k} - \sum_{1\le k<n/2}
+\sigma_k\sigma_{n-k} + [n\text{ even}]\tfrac12(\omega_{n/2}^2-\sigma_{n/2}^2)`,
+and :math:`\omega_{n+2} = -\alpha g\,\sigma_n/((n+1)(n+2))`.  When the relative
+velocity is zero (the apex of a vertical launch, or a launch at rest in the
+fluid) :math:`\sigma = |\omega|` is :math:`-\omega` on the way down, exactly.
+
+The velocity is the paper's ratio (``eq:basicproblemxcompform``,
+``eq:basicproblemycompform``, :math:`\phi = -c\dot\omega/g`):
+:math:`u_x = -g\beta/\dot\omega`, :math:`u_y = -g\omega/\dot\omega`; the
+displacement is the Gauss-Legendre quadrature of that ratio with
+:math:`K = \lceil N/2\rceil` nodes, all node values of :math:`\omega,\dot\omega`
+coming from one product with a fixed matrix ``B`` of node powers.
+
+Step size: the smallest of
+
+* the series bound: :math:`n|\omega_n|h^{n-1} \le \varepsilon|\omega_1|` for
+  :math:`n = N, N+1` (the velocity's denominator :math:`\dot\omega` is then
+  accurate to ``rtol``), times :data:`SAFETY`;
+* the quadrature bound :math:`h \le c_K/(\alpha(s_0+v_t))`: the velocity has a
+  pole where :math:`\phi = 0`, at the backward blow-up of the speed, at least
+  :math:`1/(\alpha(s_0+v_t))` before :math:`t_k`; ``c_K`` makes the
+  Gauss-Legendre error :math:`\rho^{-2K}` at most ``rtol/100``;
+* the singularity bound :math:`h \le \kappa\,d` (:data:`KAPPA`), where
+  :math:`d` is the distance from :math:`t_k` to the nearest branch point of
+  the speed :math:`\|\mathbf u\| = \sqrt{u_x^2+u_y^2}`.  Those lie where
+  :math:`u_y/u_x = \pm i` (the paper's analysis of the radius); near the apex
+  :math:`t_a` of the relative motion (:math:`u_y = 0`, where
+  :math:`\dot u_y = -g` exactly) :math:`u_y \approx -g(t-t_a)`, so that they
+  lie at :math:`t_a \pm i\,\delta`, :math:`\delta = |u_x(t_a)|/g`, and
+  :math:`d = |t_a - t_k + i\delta|`.  Without this bound the step control,
+  which sees only the decay of the last coefficients, steps over the apex
+  of a near-vertical launch: the branch points are then weak (their
+  amplitude vanishes with :math:`\delta`) and the truncated series follows
+  the *other* branch of :math:`\sigma`, the one on which the drag pushes the
+  falling projectile down (``ux0 = 1e-9``: ``vx`` off by 6 % before this
+  bound existed).  With :math:`h \le \kappa d` every step stays inside the
+  disk of convergence, where the last coefficients do bound the rest.  A
+  vertical motion (:math:`u_x = 0` exactly) has :math:`\delta = 0`: its step
+  ends exactly at the apex, where the branch changes.
+
+The apex :math:`t_a` is the root of the step's polynomial :math:`\omega` once it
+is within reach (:math:`\omega(h/\kappa) \le 0`); a launch going down from the
+start has its (virtual) apex behind it, estimated by gravity alone,
+:math:`t_a = t_0 + u_{y,0}/g` (the drag only puts it further back).
+
+Launches run through a work queue of :data:`LANES` lanes per block, with the
+loops over lanes innermost so that the recurrence vectorises; blocks of
+:data:`BLOCK` launches run in parallel threads (:func:`run`).  A launch that
+cannot be computed gets a status code (:data:`STATUS`) and NaN results; the
+others are unaffected.
+"""
+from __future__ import annotations
+
+import functools
+import math
+
+import numba
+import numpy as np
+from numba import njit, prange
+
+from . import KAPPA
+
+#: lanes of the work queue in one block (the width of the vectorised loops)
+LANES = 64
+#: launches per parallel block
+BLOCK = 256
+#: safety factor on the series bound of the step
+SAFETY = 0.9
+#: steps per launch after which the launch is given up (status 2)
+MAX_STEPS = 100_000
+#: meaning of the status codes returned per launch
+STATUS = {0: "ok", 1: "stalled (step size not positive or below an ulp of t)",
+          2: f"more than {MAX_STEPS} steps", 3: "not landed before t_max"}
+
+_TRAJECTORY, _FLIGHT = 0, 1
+#: number of results per launch in flight mode: time, range, apex time, apex
+#: height, apex x, apex speed, impact vx, impact vy
+FLIGHT_FIELDS = 8
+
+
+@functools.lru_cache(maxsize=None)
+def node_matrix(order: int):
+    """``(B, weights, K)``: Gauss-Legendre nodes ``xi`` and weights on [0, 1]
+    with ``K = ceil(order/2)`` nodes, and the matrix ``B`` of shape
+    ``(2K+2, order+2)`` whose product with ``H_n = omega_n tau^n`` gives
+    ``omega`` at the nodes ``xi tau`` (rows 0..K-1), at ``tau`` (row K),
+    ``tau omega'`` at the nodes (rows K+1..2K) and at ``tau`` (row 2K+1)."""
+    N = order
+    K = (N + 1) // 2
+    x, w = np.polynomial.legendre.leggauss(K)
+    xi, w = (x + 1) / 2, w / 2
+    n = np.arange(N + 2)
+    B = np.zeros((2 * K + 2, N + 2))
+    B[:K] = xi[:, None] ** n
+    B[K] = 1.0
+    B[K + 1:2 * K + 1] = n * xi[:, None] ** np.maximum(n - 1, 0)
+    B[2 * K + 1] = n
+    return np.ascontiguousarray(B.T), w, K
+
+
+def quadrature_factor(rtol: float, K: int) -> float:
+    r""":math:`c_K` with :math:`\rho^{-2K} = \varepsilon/100`,
+    :math:`(\rho+\rho^{-1})/2 = 1 + 2/c_K`: a pole at distance :math:`d` behind
+    the start of a step of length :math:`h \le c_K d` leaves a Gauss-Legendre
+    error below ``rtol/100``."""
+    rho = (rtol / 100.0) ** (-1.0 / (2 * K))
+    return 2.0 / ((rho + 1.0 / rho) / 2.0 - 1.0)
+
+
+# ---------------------------------------------------------------------------
+# one lane: values inside a step
+# ---------------------------------------------------------------------------
+@njit(cache=True, error_model="numpy")
+def _horner(W, j, m, tau):
+    """omega(tau) and omega'(tau) of lane j from its first m coefficients."""
+    f = W[m - 1, j]
+    df = 0.0
+    for n in range(m - 2, -1, -1):
+        df = df * tau + f
+        f = f * tau + W[n, j]
+    return f, df
+
+
+@njit(cache=True, error_model="numpy")
+def _resolvent_lanes(ux, uy, alpha, g, vt, N, W, S, D, acc, speed, unit, G, beta):
+    """The coefficients ``omega_0 .. omega_{N+1}`` (rows of ``W``) of every lane
+    (loops over lanes innermost), with the lanes' speed, time unit, ``g`` times
+    the time unit and ``beta`` written into ``speed, unit, G, beta``.
+
+    In the speed unit ``c = |u|`` and the time unit ``c / (g + alpha c^2)``, the
+    smaller of the times in which gravity and drag change the velocity, every
+    coefficient is of order one, at any scale."""
+    L = ux.size
+    top = (N - 1) // 2
+    for j in range(L):
+        s = math.sqrt(ux[j] * ux[j] + uy[j] * uy[j])
+        c = s if s > 0.0 else (vt if alpha > 0 else g)
+        tu = c / (g + alpha * c * c)
+        speed[j] = s
+        unit[j] = tu
+        G[j] = g * tu
+        beta[j] = ux[j] / c
+        W[0, j] = uy[j] / c
+        W[1, j] = -G[j] / c
+        S[0, j] = s / c
+        W[2, j] = -0.5 * alpha * G[j] * tu * S[0, j]
+    for n in range(1, N):
+        half = (n - 1) // 2
+        cn = -alpha / ((n + 1) * (n + 2))
+        for j in range(L):
+            acc[j] = 0.0
+        for k in range(half + 1):
+            for j in range(L):
+                acc[j] += W[k, j] * W[n - k, j]
+        for k in range(1, half + 1):
+            for j in range(L):
+                acc[j] -= S[k, j] * S[n - k, j]
+        if n % 2 == 0:
+            for j in range(L):
+                acc[j] += D[n // 2, j]
+        for j in range(L):
+            # sigma = -omega exactly where the relative velocity is zero
+            sn = acc[j] if S[0, j] > 0.0 else -W[n, j]
+            S[n, j] = sn
+            W[n + 2, j] = cn * G[j] * unit[j] * sn
+        if n <= top:
+            for j in range(L):
+                D[n, j] = 0.5 * (W[n, j] * W[n, j] - S[n, j] * S[n, j])
+
+
+def resolvent_coefficients(ux0, uy0, alpha: float, g: float, order: int):
+    """``(W, unit)``: the coefficients ``omega_0 .. omega_{order+1}`` (shape
+    ``(order+2, M)``) of the launches ``(ux0, uy0)`` (shape ``(M,)``) in the
+    time unit ``unit`` (shape ``(M,)``) that the stepper uses: the first step of
+    every launch (for tests and inspection)."""
+    ux = np.ascontiguousarray(ux0, dtype=float)
+    uy = np.ascontiguousarray(uy0, dtype=float)
+    M, N = ux.size, order
+    vt = math.sqrt(g / alpha) if alpha > 0 else 0.0
+    W, S = np.empty((N + 2, M)), np.empty((N + 1, M))
+    D, acc = np.empty(((N + 1) // 2 + 1, M)), np.empty(M)
+    speed, unit, G, beta = (np.empty(M) for _ in range(4))
+    _resolvent_lanes(ux, uy, float(alpha), float(g), vt, N, W, S, D, acc, speed, unit, G, beta)
+    return W, unit
+
+
+@njit(cache=True, error_model="numpy")
+def _state_at(W, j, tau, BT, wts, K, G, T, beta, Vx, Vy, V):
+    """``(dx, dy, ux, uy)`` of lane ``j`` after the scaled time ``tau`` inside its
+    step (real time ``T tau``): displacement (fluid drift included) and
+    relative velocity.  ``G = g T``, the velocity unit of the scaled time."""
+    N2, R = BT.shape
+    p = 1.0
+    for r in range(R):
+        V[r] = 0.0
+    for n in range(N2):
+        hn = W[n, j] * p
+        p *= tau
+        for r in range(R):
+            V[r] += BT[n, r] * hn
+    ix = 0.0
+    iy = 0.0
+    for q in range(K):
+        rq = 1.0 / V[K + 1 + q]
+        ix += wts[q] * rq
+        iy += wts[q] * V[q] * rq
+    gt = -G * tau
+    rend = gt / V[2 * K + 1]
+    return (T * tau * (gt * beta * ix + Vx), T * tau * (gt * iy + Vy), rend * beta,
+            rend * V[K])
+
+
+@njit(cache=True, error_model="numpy")
+def _advance_lanes(W, h, BT, wts, K, G, T, beta, Vx, Vy, H, V, out):
+    """:func:`_state_at` for every lane at its own scaled ``h[j]``, with the loops
+    over lanes innermost (the hot path: every step ends here); ``out`` rows:
+    ``dx, dy, ux, uy``."""
+    N2, R = BT.shape
+    L = h.size
+    for j in range(L):
+        H[0, j] = W[0, j]
+        out[0, j] = h[j]             # the running power of h
+    for n in range(1, N2):
+        for j in range(L):
+            H[n, j] = W[n, j] * out[0, j]
+            out[0, j] *= h[j]
+    for r in range(R):
+        for j in range(L):
+            V[r, j] = 0.0
+        for n in range(N2):
+            b = BT[n, r]
+            for j in range(L):
+                V[r, j] += b * H[n, j]
+    for j in range(L):
+        out[0, j] = 0.0
+        out[1, j] = 0.0
+    for q in range(K):
+        wq = wts[q]
+        for j in range(L):
+            rq = 1.0 / V[K + 1 + q, j]
+            out[0, j] += wq * rq
+            out[1, j] += wq * V[q, j] * rq
+    for j in range(L):
+        gt = -G[j] * h[j]
+        rend = gt / V[2 * K + 1, j]
+        th = T[j] * h[j]
+        out[0, j] = th * (gt * beta[j] * out[0, j] + Vx)
+        out[1, j] = th * (gt * out[1, j] + Vy)
+        out[2, j] = rend * beta[j]
+        out[3, j] = rend * V[K, j]
+
+
+@njit(cache=True, error_model="numpy")
+def _root_polynomial(W, j, m, h, shift, tol):
+    r"""The root in (0, h] of ``f = omega - shift * omega'`` of lane ``j`` (first
+    ``m`` coefficients), given ``f(0) > 0 >= f(h)``: Newton's method safeguarded
+    by bisection, to the relative tolerance ``tol``."""
+    lo, hi = 0.0, h
+    f0, d0 = _horner(W, j, m, 0.0)
+    fh, dh = _horner(W, j, m, h)
+    f0 -= shift * d0
+    fh -= shift * dh
+    tau = h * f0 / (f0 - fh) if f0 - fh > 0 else 0.5 * h
+    for _ in range(100):
+        f, df = _horner(W, j, m, tau)
+        if shift != 0.0:
+            # f' = omega' - shift * omega''
+            d2 = 0.0
+            for n in range(m - 1, 1, -1):
+                d2 = d2 * tau + n * (n - 1) * W[n, j]
+            f -= shift * df
+            df -= shift * d2
+        if f > 0:
+            lo = tau
+        else:
+            hi = tau
+        if f == 0.0:
+            return tau
+        new = tau - f / df if df != 0.0 else 0.5 * (lo + hi)
+        if not (lo < new < hi):
+            new = 0.5 * (lo + hi)
+        if abs(new - tau) <= tol * abs(tau) or hi - lo <= tol * hi:
+            return new
+        tau = new
+    return tau
+
+
+@njit(cache=True, error_model="numpy")
+def _landing(W, j, h, y0, y1, BT, wts, K, G, T, beta, Vx, Vy, V):
+    r"""Scaled time (from the step's start) and ``dx, ux, uy`` where ``y = 0``
+    inside the step ``[0, h]`` with ``y(0) = y0 >= 0 >= y(h) = y1``: Newton's
+    method on the quadrature (``dy/dtau = T v_y``) from the secant, safeguarded
+    by bisection."""
+    if y1 == 0.0:
+        tau = h
+    else:
+        lo, hi = 0.0, h
+        tau = h * y0 / (y0 - y1) if y0 > 0 else 0.5 * h
+        for _ in range(100):
+            dx, dy, u1, u2 = _state_at(W, j, tau, BT, wts, K, G, T, beta, Vx, Vy, V)
+            f = y0 + dy
+            if f > 0:
+                lo = tau
+            else:
+                hi = tau
+            if f == 0.0:
+                break
+            df = T * (u2 + Vy)
+            new = tau - f / df if df != 0.0 else 0.5 * (lo + hi)
+            if not (lo < new < hi):
+                new = 0.5 * (lo + hi)
+            if abs(new - tau) <= 2e-16 * tau or hi - lo <= 4e-16 * hi:
+                tau = new
+                break
+            tau = new
+    dx, dy, u1, u2 = _state_at(W, j, tau, BT, wts, K, G, T, beta, Vx, Vy, V)
+    return tau, dx, u1, u2
+
+
+@njit(cache=True, error_model="numpy")
+def _finish_failed(mode, i, traj, res, k, nT):
+    """NaN results for a launch that cannot be computed."""
+    if mode == _TRAJECTORY:
+        for kk in range(k, nT):
+            for c in range(4):
+                traj[c, i, kk] = np.nan
+    else:
+        for f in range(FLIGHT_FIELDS):
+            res[f, i] = np.nan
+
+
+# ---------------------------------------------------------------------------
+# one block of launches
+# ---------------------------------------------------------------------------
+@njit(cache=True, error_model="numpy")
+def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N,
+                 BT, wts, K, c_quad, traj, res, status, record):
+    L = LANES
+    M2 = N + 2
+    W = np.empty((M2, L))
+    S = np.empty((N + 1, L))
+    D = np.empty(((N + 1) // 2 + 1, L))
+    acc = np.empty(L)
+    Vs = np.empty(BT.shape[1])
+    HL = np.empty((M2, L))
+    VL = np.empty((BT.shape[1], L))
+    ends = np.empty((4, L))
+    x, y = np.zeros(L), np.zeros(L)
+    ux, uy = np.ones(L), np.zeros(L)
+    t, h = np.zeros(L), np.zeros(L)
+    unit, G = np.ones(L), np.ones(L)    # the time unit of a step and g * unit
+    beta, speed = np.zeros(L), np.ones(L)
+    lane = np.full(L, -1)
+    nxt = np.zeros(L, np.int64)
+    steps = np.zeros(L, np.int64)
+    t_apex = np.full(L, np.nan)          # apex of the relative motion (u_y = 0)
+    delta = np.zeros(L)                  # |u_x| / g there
+    cut = np.zeros(L, np.bool_)          # the step ends exactly at the apex (u_x = 0)
+    last = np.zeros(L, np.bool_)
+    apex_done = np.zeros(L, np.bool_)
+    nT = T.size
+    t_end = T[nT - 1] if mode == _TRAJECTORY else t_max
+    vt = math.sqrt(g / alpha) if alpha > 0 else 0.0
+    lb0 = math.log(rtol) - math.log(N)
+    lb1 = math.log(rtol) - math.log(N + 1)
+    lsafe = math.log(SAFETY)
+    nan = np.nan
+    pool = lo
+    active = 0
+
+    while True:
+        # -- fill idle lanes from the queue ---------------------------------------
+        for j in range(L):
+            while lane[j] < 0 and pool < hi:
+                i = pool
+                pool += 1
+                x[j], y[j], ux[j], uy[j] = 0.0, y0[i], ux0[i], uy0[i]
+                t[j] = 0.0
+                steps[j] = 0
+                cut[j] = False
+                vx0, vy0 = ux0[i] + Vx, uy0[i] + Vy
+                if uy0[i] > 0:
+                    t_apex[j] = nan
+                    delta[j] = 0.0
+                else:                        # the (virtual) apex is behind
+                    t_apex[j] = uy0[i] / g
+                    delta[j] = abs(ux0[i]) / g
+                if mode == _TRAJECTORY:
+                    k = 0
+                    while k < nT and T[k] <= 0.0:
+                        traj[0, i, k], traj[1, i, k] = 0.0, y0[i]
+                        traj[2, i, k], traj[3, i, k] = vx0, vy0
+                        k += 1
+                    nxt[j] = k
+                    if k < nT:
+                        lane[j] = i
+                else:
+                    for f in range(FLIGHT_FIELDS):
+                        res[f, i] = nan
+                    apex_done[j] = vy0 <= 0
+                    if apex_done[j]:
+                        res[2, i], res[3, i], res[4, i] = 0.0, y0[i], 0.0
+                        res[5, i] = math.hypot(vx0, vy0)
+                    if y0[i] == 0.0 and vy0 <= 0:
+                        res[0, i], res[1, i] = 0.0, 0.0
+                        res[6, i], res[7, i] = vx0, vy0
+                    else:
+                        lane[j] = i
+                if lane[j] >= 0:
+                    active += 1
+            if lane[j] < 0:                  # an idle lane computes a dummy launch
+                ux[j], uy[j], t[j] = 1.0, 0.0, 0.0
+        if active == 0:
+            break
+
+        # -- the resolvent's coefficients omega_0 .. omega_{N+1} (all lanes) ----
+        _resolvent_lanes(ux, uy, alpha, g, vt, N, W, S, D, acc, speed, unit, G, beta)
+
+        # -- step sizes (in the time unit of each lane) ----------------------------
+        for j in range(L):
+            a0 = math.log(abs(W[1, j]))
+            a1 = math.log(max(abs(W[N, j]), 1e-300))
+            a2 = math.log(max(abs(W[N + 1, j]), 1e-300))
+            b = min((lb0 + a0 - a1) / (N - 1), (lb1 + a0 - a2) / N) + lsafe
+            hj = math.exp(min(b, 700.0))
+            if alpha > 0:                    # the pole of the velocity behind
+                hj = min(hj, c_quad / (alpha * (speed[j] + vt) * unit[j]))
+            else:                            # exact polynomials: a cap of the time scale
+                hj = min(hj, (4.0 * speed[j] + 2.0 * math.sqrt(2.0 * g * abs(y[j]))
+                              + 2.0 * (abs(Vx) + abs(Vy)) + g) / (g * unit[j]))
+            h[j] = hj
+        for j in range(L):
+            if lane[j] < 0:
+                continue
+            hj = h[j]
+            tu = unit[j]
+            # the apex of the relative motion, where it may be within reach of
+            # the bound: while rising, the speed falls, -du_y/dt <= g + alpha s u_y
+            # and |u_x| decays at most like exp(-alpha s t), so that the apex is at
+            # least u_y / (g + alpha s u_y) ahead and delta >= |u_x| e^(-alpha s u_y/g) / g
+            if W[0, j] > 0.0:
+                ahead = uy[j] / (g + alpha * speed[j] * uy[j])
+                wide = abs(ux[j]) * math.exp(-alpha * speed[j] * uy[j] / g) / g
+                if KAPPA * math.hypot(ahead, wide) < hj * tu:
+                    reach = hj / KAPPA
+                    f, df = _horner(W, j, M2, reach)
+                    if f <= 0.0:
+                        # omega is concave and decreasing: Newton's method from the
+                        # right of the root (gravity alone: u_y / g) converges
+                        # monotonically; to full precision where the step may end there
+                        tol = 4e-16 if beta[j] == 0.0 else 1e-3
+                        ta = min(W[0, j] / -W[1, j], reach)
+                        for _ in range(60):
+                            f, df = _horner(W, j, M2, ta)
+                            step = f / df
+                            ta -= step
+                            if abs(step) <= tol * ta:
+                                break
+                        f, df = _horner(W, j, M2, ta)
+                        t_apex[j] = t[j] + ta * tu
+                        delta[j] = abs(beta[j] / df) * tu
+                        if beta[j] == 0.0 and ta <= hj:
+                            hj = ta
+                            cut[j] = True
+            if beta[j] != 0.0 and not math.isnan(t_apex[j]):
+                hj = min(hj, KAPPA * math.hypot(t_apex[j] - t[j], delta[j]) / tu)
+            remaining = (t_end - t[j]) / tu
+            last[j] = hj >= remaining
+            if last[j]:
+                hj = remaining
+                cut[j] = False
+            if not (hj > 0.0) or t[j] + hj * tu == t[j]:
+                status[lane[j]] = 1
+                hj = 0.0
+            h[j] = hj
+
+        # -- advance, samples, events, queue (lane by lane) ------------------------
+        _advance_lanes(W, h, BT, wts, K, G, unit, beta, Vx, Vy, HL, VL, ends)
+        for j in range(L):
+            i = lane[j]
+            if i < 0:
+                continue
+            if status[i] != 0:
+                _finish_failed(mode, i, traj, res, nxt[j], nT)
+                lane[j] = -1
+                active -= 1
+                continue
+            hj, tu = h[j], unit[j]
+            t1 = t[j] + hj * tu if not last[j] else t_end
+            if mode == _TRAJECTORY:
+                k = nxt[j]
+                while k < nT and T[k] < t1:
+                    dx, dy, u1, u2 = _state_at(W, j, (T[k] - t[j]) / tu, BT, wts, K, G[j],
+                                               tu, beta[j], Vx, Vy, Vs)
+                    traj[0, i, k], traj[1, i, k] = x[j] + dx, y[j] + dy
+                    traj[2, i, k], traj[3, i, k] = u1 + Vx, u2 + Vy
+                    k += 1
+                nxt[j] = k
+            xe, ye, u1, u2 = x[j] + ends[0, j], y[j] + ends[1, j], ends[2, j], ends[3, j]
+            if cut[j]:                       # exactly at the apex of a vertical motion
+                u1, u2 = 0.0, 0.0
+                cut[j] = False
+            done = last[j]
+            if mode == _TRAJECTORY:
+                k = nxt[j]
+                while k < nT and T[k] == t1:
+                    traj[0, i, k], traj[1, i, k] = xe, ye
+                    traj[2, i, k], traj[3, i, k] = u1 + Vx, u2 + Vy
+                    k += 1
+                nxt[j] = k
+                done = k >= nT
+            else:
+                vy_start, vy_end = uy[j] + Vy, u2 + Vy
+                if not apex_done[j] and vy_start > 0 and vy_end <= 0:
+                    # v_y = V_y - g omega / omega' has the sign of omega - (V_y/G) omega'
+                    ta = hj
+                    if vy_end < 0:
+                        ta = _root_polynomial(W, j, M2, hj, Vy / G[j], 4e-16)
+                    ax, ay, a1, a2 = _state_at(W, j, ta, BT, wts, K, G[j], tu, beta[j],
+                                               Vx, Vy, Vs)
+                    res[2, i], res[3, i], res[4, i] = t[j] + ta * tu, y[j] + ay, x[j] + ax
+                    res[5, i] = abs(a1 + Vx)
+                    apex_done[j] = True
+                airborne = y[j] > 0 or (y[j] == 0 and vy_start > 0)
+                if airborne and ye <= 0:
+                    tl, lx, l1, l2 = _landing(W, j, hj, y[j], ye, BT, wts, K, G[j], tu,
+                                              beta[j], Vx, Vy, Vs)
+                    res[0, i], res[1, i] = t[j] + tl * tu, x[j] + lx
+                    res[6, i], res[7, i] = l1 + Vx, l2 + Vy
+                    done = True
+                elif last[j]:
+                    status[i] = 3
+                    _finish_failed(mode, i, traj, res, nxt[j], nT)
+                    done = True
+            x[j], y[j], ux[j], uy[j], t[j] = xe, ye, u1, u2, t1
+            if steps[j] < record.shape[1]:
+                record[i, steps[j]] = t1
+            steps[j] += 1
+            if not done and steps[j] > MAX_STEPS:
+                status[i] = 2
+                _finish_failed(mode, i, traj, res, nxt[j], nT)
+                done = True
+            if done:
+                lane[j] = -1
+                active -= 1
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def _march_parallel(mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N, BT, wts, K,
+                    c_quad, traj, res, status, record):
+    M = ux0.size
+    nblocks = (M + BLOCK - 1) // BLOCK
+    for b in prange(nblocks):
+        _march_block(b * BLOCK, min(M, (b + 1) * BLOCK), mode, ux0, uy0, y0, T, t_max,
+                     alpha, g, Vx, Vy, rtol, N, BT, wts, K, c_quad, traj, res, status, record)
+
+
+# ---------------------------------------------------------------------------
+# driver
+# ---------------------------------------------------------------------------
+def run(mode: str, ux0, uy0, y0, alpha: float, g: float, fluid_velocity, rtol: float,
+        order: int, T=None, t_max: float = math.inf, threads: int | None = None,
+        record_steps: int = 0):
+    """Run the stepper on ``M`` launches (relative initial velocities ``ux0,
+    uy0`` and heights ``y0``: contiguous float64 arrays of shape ``(M,)``).
+
+    ``mode="trajectory"``: states at the sorted unique times ``T`` (from 0);
+    returns ``(out, status)`` with ``out`` of shape ``(4, M, len(T))``
+    (``x, y, vx, vy``, absolute velocity).  ``mode="flight"``: returns
+    ``(out, status)`` with ``out`` of shape ``(FLIGHT_FIELDS, M)``.
+    ``status`` (``(M,)``, int): 0 where the launch was computed, else a key of
+    :data:`STATUS`, and NaN results.  ``record_steps = n > 0``: also return
+    the end times of the first ``n`` steps of every launch, ``(M, n)``, NaN
+    past the last step.  ``threads``: the number of threads
+    (default: numba's, one per core); batches of at most :data:`BLOCK`
+    launches run in the calling thread.
+    """
+    BT, wts, K = node_matrix(order)
+    c_quad = quadrature_factor(rtol, K)
+    M = ux0.size
+    Vx, Vy = (float(v) for v in fluid_velocity)
+    status = np.zeros(M, np.int64)
+    if mode == "trajectory":
+        T = np.ascontiguousarray(T, dtype=float)
+        traj = np.empty((4, M, T.size))
+        res = np.empty((FLIGHT_FIELDS, 0))
+        code = _TRAJECTORY
+    else:
+        T = np.zeros(1)
+        traj = np.empty((4, 0, 0))
+        res = np.empty((FLIGHT_FIELDS, M))
+        code = _FLIGHT
+    record = np.full((M if record_steps else 0, record_steps), np.nan)
+    args = (code, ux0, uy0, y0, T, float(t_max), float(alpha), float(g), Vx, Vy, float(rtol),
+            int(order), BT, wts, K, c_quad, traj, res, status, record)
+    if M <= BLOCK:
+        _march_block(0, M, *args)
+    elif threads is None:
+        _march_parallel(*args)
+    else:
+        before = numba.get_num_threads()
+        numba.set_num_threads(threads)
+        try:
+            _march_parallel(*args)
+        finally:
+            numba.set_num_threads(before)
+    out = traj if code == _TRAJECTORY else res
+    return (out, status, record) if record_steps else (out, status)
