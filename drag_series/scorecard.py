@@ -15,7 +15,8 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["claim", "collect", "bound", "Claim", "VERDICTS", "METHODS"]
+__all__ = ["claim", "collect", "bound", "Claim", "VERDICTS", "METHODS", "ERRATA", "ERRATA_KINDS",
+           "errata_counts", "errata_summary"]
 
 VERDICTS = ("reproduced", "corrected", "refuted", "open")
 METHODS = ("symbolic", "numerical", "symbolic+numerical")
@@ -141,4 +142,59 @@ PAPER_ITEMS = [
     ("fig:ProjMVelProfPhasePlot1", "phase plot of Psi", "shear_flow"),
     ("fig:ProjMVelProfExample", "trajectories in shear flow", "shear_flow"),
     ("convergence radius", "left open by the paper", "convergence"),
+    ("particular solutions", "Psi = C exp(lambda t) with C 'an arbitrary constant'", "errata"),
+    ("Conclusions", "exact explicit solution; good behaviour demonstrated by partial sums", "errata"),
+    ("shear torque remark", "extension of the body negligible compared to the velocity gradient", "errata"),
+    ("weak drag: alpha small", "alpha may be taken to be small", "errata"),
 ]
+
+#: The sections of the errata page, in order: (kind, heading, (singular, plural)
+#: of the noun the pages count the items of that kind with).
+ERRATA_KINDS = (
+    ("formula", "Misprinted formulas", ("misprinted formula", "misprinted formulas")),
+    ("statement", "Statements that do not hold as made",
+     ("statement that does not hold as made", "statements that do not hold as made")),
+    ("caption", "Figure captions", ("figure caption", "figure captions")),
+    ("dimension", "Dimensional statements",
+     ("dimensionally inconsistent statement", "dimensionally inconsistent statements")),
+    ("minor", "Minor points", ("minor point", "minor points")),
+)
+
+#: Every item of the errata page (book/errata.ipynb), in its order: (kind, title).
+#: The page's numbered headings, the scorecard page and the landing page
+#: (book/index.md) count these; tests/test_errata.py checks that all three agree.
+ERRATA = [
+    ("formula", "Parker's first integral and `eq:parkermess`: a sign"),
+    ("formula", "Didion's integral of motion `eq:didion1860`: sign and factors"),
+    ("formula", "Weak drag `eq:tsuboiux`: a factor 1/2"),
+    ("formula", "Validity of the flat-trajectory solution (footnote in \"Flat trajectories\")"),
+    ("formula", "The Schiller-Naumann footnote to `eq:gendrag`: the fluid density"),
+    ("statement", "\"No problems of convergence were encountered\""),
+    ("statement", "The roots of the characteristic equation `eq:chareq`"),
+    ("statement", "\"Three roots corresponding to three separate solutions\""),
+    ("statement", "The explanation of the phase plot (`fig:ProjMVelProfPhasePlot1`)"),
+    ("statement", "\"C is an arbitrary constant\""),
+    ("statement", "The Conclusions: an exact solution whose good behaviour was demonstrated"),
+    ("caption", "The caption of Figure 3 (`fig:ProjMQuadDrag60GradPhi`) describes Figure 2"),
+    ("dimension", "\"The extension of the body ... negligible compared to the velocity gradient\""),
+    ("dimension", "\"α may be taken to be small\""),
+    ("minor", "`eq:velprofred` from the u_y equation alone"),
+    ("minor", "\"Mixed terms appear from the third order on\""),
+    ("minor", "`eq:abstractodefinal` when f_1 = 0"),
+    ("minor", "sin θ in b_3, θ_0 elsewhere"),
+    ("minor", "The maps f: \"positive integrable\" to \"differentiable\" functions"),
+    ("minor", "Terms of art: \"principle value\", \"triagonal\""),
+]
+
+
+def errata_counts() -> dict:
+    """``{kind: number of errata items}`` in the order of :data:`ERRATA_KINDS`."""
+    return {k: sum(kind == k for kind, _ in ERRATA) for k, _, _ in ERRATA_KINDS}
+
+
+def errata_summary() -> str:
+    """``"20 items: 5 misprinted formulas, ..., and 6 minor points"``, the sentence
+    the scorecard and landing pages count the errata with."""
+    nouns = {k: n for k, _, n in ERRATA_KINDS}
+    parts = [f"{c} {nouns[k][c != 1]}" for k, c in errata_counts().items()]
+    return f"{len(ERRATA)} items: " + ", ".join(parts[:-1]) + " and " + parts[-1]
