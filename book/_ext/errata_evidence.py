@@ -13,7 +13,6 @@ digits asked for; the callers choose digits the method guarantees.
 from __future__ import annotations
 
 import math
-import re
 from pathlib import Path
 
 import mpmath
@@ -273,17 +272,17 @@ def phase_approach(uy0=0.5, window=(5.0, 10.0), h=0.05):
 
 
 def particular_solution_velocity():
-    """Relative velocity of Psi = C e^{lam t} (sympy): (u_x, u_y) = (gamma g Psi/Psi'',
-    -g Psi'/Psi''), and the residual of eq:velprofred for C > 0 and C < 0 with
-    real lam > 0 a root of eq:chareq."""
-    t, lam, al, g, ga = sp.symbols("t lambda alpha g gamma", positive=True)
+    """For Psi = C e^{lam t} (sympy): the relative velocity (u_x, u_y) =
+    (gamma g Psi/Psi'', -g Psi'/Psi''), and the residual of eq:velprofred with
+    lam > 0 a real root of eq:chareq (alpha g = lam^3/sqrt(gamma^2 + lam^2)),
+    for C > 0, and for C < 0 divided by C e^{lam t}."""
+    t, lam, g, ga = sp.symbols("t lambda g gamma", positive=True)
     C = sp.Symbol("C", nonzero=True, real=True)
     Psi = C * sp.exp(lam * t)
     ux = sp.simplify(ga * g * Psi / Psi.diff(t, 2))
     uy = sp.simplify(-g * Psi.diff(t) / Psi.diff(t, 2))
-    res = Psi.diff(t, 3) - al * g * sp.sqrt((ga * Psi) ** 2 + Psi.diff(t) ** 2)
-    res = res.subs(al * g, lam ** 3 / sp.sqrt(ga ** 2 + lam ** 2))   # lam a root of eq:chareq
-    res = sp.simplify(res.subs(al, lam ** 3 / (g * sp.sqrt(ga ** 2 + lam ** 2))))
+    alpha_g = lam ** 3 / sp.sqrt(ga ** 2 + lam ** 2)
+    res = Psi.diff(t, 3) - alpha_g * sp.sqrt((ga * Psi) ** 2 + Psi.diff(t) ** 2)
     Cp, Cm = sp.Symbol("Cp", positive=True), sp.Symbol("Cm", negative=True)
     return ux, uy, sp.simplify(res.subs(C, Cp)), sp.simplify(res.subs(C, Cm) / (Cm * sp.exp(lam * t)))
 
@@ -304,14 +303,9 @@ def schiller_naumann_mismatch(rho_p=1000.0, rho_f=1.2, d=1e-4, nu=1.5e-5):
 
 # --------------------------------------------------------------- dimensions
 def dimension_of(expr):
-    """The dimension of a sympy.physics.units expression (SI system)."""
-    from sympy.physics.units.systems.si import dimsys_SI
-    from sympy.physics.units import Dimension
+    """``{meter: a, second: b, kilogram: c}``: the SI dimension of a
+    sympy.physics.units expression."""
+    from sympy.physics.units import kilogram, meter, second
     from sympy.physics.units.util import convert_to
-    from sympy.physics.units import meter, second, kilogram
-    q = sp.simplify(convert_to(expr, [meter, second, kilogram]))
-    dims = {meter: 0, second: 0, kilogram: 0}
-    for base, ex in q.as_powers_dict().items():
-        if base in dims:
-            dims[base] += ex
-    return dims
+    powers = sp.simplify(convert_to(expr, [meter, second, kilogram])).as_powers_dict()
+    return {base: powers.get(base, 0) for base in (meter, second, kilogram)}
