@@ -181,7 +181,7 @@ ERRATA = [
     ("minor", "`eq:velprofred` from the u_y equation alone"),
     ("minor", "\"Mixed terms appear from the third order on\""),
     ("minor", "`eq:abstractodefinal` when f_1 = 0"),
-    ("minor", "sin θ in b_3, θ_0 elsewhere"),
+    ("minor", "Notation: sin θ in b_3, n and j in the recursion for a_j"),
     ("minor", "The maps f: \"positive integrable\" to \"differentiable\" functions"),
     ("minor", "Terms of art: \"principle value\", \"triagonal\""),
 ]

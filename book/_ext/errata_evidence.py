@@ -78,6 +78,8 @@ QUOTES = {
     "extension_vs_gradient": (r"the extension of the body is assumed to be negligible compared to the velocity "
                               r"gradient"),
     "alpha_small": r"so that \(\alpha\) may be taken to be small",
+    "n_times_j": (r"\(n\) times with respect to \(t\) gives \begin{equation} a_{j+2} = "
+                  r"\frac{\alpha}{\left(j+2\right)!}\left.\frac{{\rm d}^{j}}{{\rm d} t^{j}}"),
     "principle_value": r"Since the principle value of the square root",
     "triagonal": r"lower triagonal coefficient matrix",
     "integrable_to_differentiable": (r"from the space \(I\) of positive integrable functions to the space "
