@@ -9,7 +9,6 @@ first use.
 """
 import importlib
 
-from . import taylor, reference
 from .quadratic import QuadraticDrag
 
 __version__ = "0.1.0"

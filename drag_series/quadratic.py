@@ -22,9 +22,10 @@ computed by the power-series engine from that equation as written.
 """
 from __future__ import annotations
 
+import functools
+
 import mpmath
 import numpy as np
-import sympy
 
 from . import _validate as check
 from .problem import PartialSum, Problem, _expand
@@ -32,13 +33,23 @@ from .taylor import Series, derivative, elementary, integral, sqrt
 
 __all__ = ["QuadraticDrag", "UniformFluidProblem", "PhiPartialSum", "SYMBOLS"]
 
-#: sympy symbols used by ``QuadraticDrag.symbolic_coefficients``
-SYMBOLS = {
-    "alpha": sympy.Symbol("alpha", positive=True),
-    "g": sympy.Symbol("g", positive=True),
-    "u0": sympy.Symbol("u0", positive=True),
-    "theta0": sympy.Symbol("theta0", real=True),
-}
+@functools.lru_cache(maxsize=None)
+def _symbols() -> dict:
+    import sympy
+    return {
+        "alpha": sympy.Symbol("alpha", positive=True),
+        "g": sympy.Symbol("g", positive=True),
+        "u0": sympy.Symbol("u0", positive=True),
+        "theta0": sympy.Symbol("theta0", real=True),
+    }
+
+
+def __getattr__(name):
+    # SYMBOLS, the sympy symbols of ``QuadraticDrag.symbolic_coefficients``, is made
+    # on first use: importing the module (and any float64 work) does not load sympy
+    if name == "SYMBOLS":
+        return _symbols()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def resolvent_phi(ux0, uy0, alpha, g, u0=None) -> Series:
@@ -268,14 +279,19 @@ class QuadraticDrag(UniformFluidProblem):
                              "got ux0 = uy0 = 0; use trajectory() or flight()")
         return resolvent_phi(ux0, uy0, alpha, g, u0)
 
-    symbols = SYMBOLS
+    @property
+    def symbols(self) -> dict:
+        """The sympy symbols of :meth:`symbolic_coefficients`."""
+        return _symbols()
 
     def _symbolic_values(self):
-        a, g, u0, th = (SYMBOLS[k] for k in ("alpha", "g", "u0", "theta0"))
+        import sympy
+        a, g, u0, th = (_symbols()[k] for k in ("alpha", "g", "u0", "theta0"))
         return dict(ux0=u0 * sympy.cos(th), uy0=u0 * sympy.sin(th), alpha=a, g=g, u0=u0)
 
     @staticmethod
     def _simplify(expr):
+        import sympy
         return sympy.factor(sympy.trigsimp(sympy.simplify(expr)))
 
     # -- the original equations of motion --------------------------------------------

@@ -38,11 +38,11 @@ side only needs coefficients ``< n`` of ``Phi`` and the recursion is well founde
 """
 from __future__ import annotations
 
+import sys
 from fractions import Fraction
 
 import mpmath
 import numpy as np
-import sympy
 
 __all__ = [
     "Series",
@@ -77,11 +77,20 @@ def number_kind(x) -> str:
     Python ints, floats and numpy arrays/scalars are ``"numpy"``; ``Fraction``
     and sympy objects are ``"sympy"``; ``mpf``/``mpc`` are ``"mpmath"``.
     """
-    if isinstance(x, sympy.Basic) or isinstance(x, Fraction):
+    # sympy is imported only by symbolic work: a float64 or mpmath computation
+    # never loads it (an object cannot be a sympy object before sympy is loaded)
+    sympy = sys.modules.get("sympy")
+    if isinstance(x, Fraction) or (sympy is not None and isinstance(x, sympy.Basic)):
         return "sympy"
     if isinstance(x, (mpmath.mpf, mpmath.mpc)):
         return "mpmath"
     return "numpy"
+
+
+def _sympy():
+    """sympy, imported on first symbolic use (it takes a second to load)."""
+    import sympy
+    return sympy
 
 
 _ELEMENTARY = {
@@ -89,8 +98,8 @@ _ELEMENTARY = {
               "power": np.power},
     "mpmath": {"sqrt": mpmath.sqrt, "exp": mpmath.exp, "log": mpmath.log,
                "power": mpmath.power},
-    "sympy": {"sqrt": sympy.sqrt, "exp": sympy.exp, "log": sympy.log,
-              "power": sympy.Pow},
+    "sympy": {"sqrt": lambda x: _sympy().sqrt(x), "exp": lambda x: _sympy().exp(x),
+              "log": lambda x: _sympy().log(x), "power": lambda x, p: _sympy().Pow(x, p)},
 }
 
 
@@ -99,7 +108,7 @@ def elementary(name: str, x, *args):
     with the library that matches the number kind of ``x``."""
     kind = number_kind(x)
     if kind == "sympy" and isinstance(x, Fraction):
-        x = sympy.Rational(x.numerator, x.denominator)
+        x = _sympy().Rational(x.numerator, x.denominator)
     return _ELEMENTARY[kind][name](x, *args)
 
 
@@ -108,9 +117,9 @@ def _exact(x, like):
     losing exactness for sympy (``1/2`` stays a Rational)."""
     kind = number_kind(like)
     if kind == "sympy" and isinstance(x, (int, Fraction)):
-        return sympy.Rational(x)
+        return _sympy().Rational(x)
     if kind == "sympy" and isinstance(x, float):
-        return sympy.nsimplify(x)
+        return _sympy().nsimplify(x)
     if kind == "mpmath" and isinstance(x, (int, float, Fraction)):
         if isinstance(x, Fraction):
             return mpmath.mpf(x.numerator) / x.denominator
@@ -404,7 +413,7 @@ class _Integral(Series):
             return self.c0
         an = self.a.coefficient(n - 1)
         if number_kind(an) == "sympy":
-            return an / sympy.Integer(n)
+            return an / _sympy().Integer(n)
         return an / n
 
 
