@@ -302,33 +302,60 @@ def _root_polynomial(W, j, m, h, shift, tol):
 
 
 @njit(cache=True, error_model="numpy")
-def _landing(W, j, h, y0, y1, BT, wts, K, G, T, beta, Vx, Vy, V):
+def _landing(W, j, h, y0, y1, dy0, dy1, BT, wts, K, G, T, beta, Vx, Vy, V):
     r"""Scaled time (from the step's start) and ``dx, ux, uy`` where ``y = 0``
-    inside the step ``[0, h]`` with ``y(0) = y0 >= 0 >= y(h) = y1``: Newton's
-    method on the quadrature (``dy/dtau = T v_y``) from the secant, safeguarded
-    by bisection."""
+    inside the step ``[0, h]`` with ``y(0) = y0 >= 0 >= y(h) = y1`` and slopes
+    ``dy0, dy1`` (``dy/dtau = T v_y``) at the ends: Newton's method on the
+    quadrature, safeguarded by bisection, from the root of the cubic Hermite
+    interpolant of the ends (error O(h^4): two or three Newton steps)."""
+    lo, hi = 0.0, h
     if y1 == 0.0:
-        tau = h
-    else:
-        lo, hi = 0.0, h
-        tau = h * y0 / (y0 - y1) if y0 > 0 else 0.5 * h
-        for _ in range(100):
-            dx, dy, u1, u2 = _state_at(W, j, tau, BT, wts, K, G, T, beta, Vx, Vy, V)
-            f = y0 + dy
-            if f > 0:
-                lo = tau
-            else:
-                hi = tau
-            if f == 0.0:
-                break
-            df = T * (u2 + Vy)
-            new = tau - f / df if df != 0.0 else 0.5 * (lo + hi)
-            if not (lo < new < hi):
-                new = 0.5 * (lo + hi)
-            if abs(new - tau) <= 2e-16 * tau or hi - lo <= 4e-16 * hi:
-                tau = new
-                break
+        dx, dy, u1, u2 = _state_at(W, j, h, BT, wts, K, G, T, beta, Vx, Vy, V)
+        return h, dx, u1, u2
+    # the Hermite cubic in s = tau / h, its root by safeguarded Newton
+    c0, c1 = y0, dy0 * h
+    c2 = 3.0 * (y1 - y0) - (2.0 * dy0 + dy1) * h
+    c3 = 2.0 * (y0 - y1) + (dy0 + dy1) * h
+    s = y0 / (y0 - y1) if y0 > 0 else 0.5
+    slo, shi = 0.0, 1.0
+    for _ in range(30):
+        f = c0 + s * (c1 + s * (c2 + s * c3))
+        df = c1 + s * (2.0 * c2 + s * 3.0 * c3)
+        if f > 0:
+            slo = s
+        else:
+            shi = s
+        new = s - f / df if df != 0.0 else 0.5 * (slo + shi)
+        if not (slo < new < shi):
+            new = 0.5 * (slo + shi)
+        if abs(new - s) <= 1e-12:
+            s = new
+            break
+        s = new
+    tau = s * h
+    dx, dy, u1, u2 = 0.0, 0.0, 0.0, 0.0
+    for _ in range(100):
+        dx, dy, u1, u2 = _state_at(W, j, tau, BT, wts, K, G, T, beta, Vx, Vy, V)
+        f = y0 + dy
+        if f > 0:
+            lo = tau
+        else:
+            hi = tau
+        if f == 0.0:
+            break
+        df = T * (u2 + Vy)
+        new = tau - f / df if df != 0.0 else 0.5 * (lo + hi)
+        if not (lo < new < hi):
+            new = 0.5 * (lo + hi)
+        if abs(new - tau) <= 1e-15 * tau:
+            # converged: the last correction is below the velocity's accuracy times
+            # an ulp of the time; the state follows to first order
+            step = new - tau
+            return new, dx + T * step * (u1 + Vx), u1, u2
+        if hi - lo <= 4e-16 * hi:
             tau = new
+            break
+        tau = new
     dx, dy, u1, u2 = _state_at(W, j, tau, BT, wts, K, G, T, beta, Vx, Vy, V)
     return tau, dx, u1, u2
 
@@ -539,8 +566,9 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
                     apex_done[j] = True
                 airborne = y[j] > 0 or (y[j] == 0 and vy_start > 0)
                 if airborne and ye <= 0:
-                    tl, lx, l1, l2 = _landing(W, j, hj, y[j], ye, BT, wts, K, G[j], tu,
-                                              beta[j], Vx, Vy, Vs)
+                    tl, lx, l1, l2 = _landing(W, j, hj, y[j], ye, tu * vy_start,
+                                              tu * vy_end, BT, wts, K, G[j], tu, beta[j],
+                                              Vx, Vy, Vs)
                     res[0, i], res[1, i] = t[j] + tl * tu, x[j] + lx
                     res[6, i], res[7, i] = l1 + Vx, l2 + Vy
                     done = True
