@@ -200,6 +200,41 @@ def resolvent_coefficients(ux0, uy0, alpha: float, g: float, order: int):
     return W, unit
 
 
+_MANTISSA = (1 << 52) - 1
+_EXPONENT_ONE = 1023 << 52
+
+
+@njit(cache=True, error_model="numpy")
+def _log2_lanes(x, e):
+    """``x[j] <- log2(x[j])`` for positive normal ``x`` to 1.5e-5 (the exponent
+    from the bits, a quintic fit on the mantissa; ``e`` is scratch): enough for
+    a step size, whose bound is a root of order N - 1 of it, and vectorisable."""
+    bits = x.view(np.int64)
+    for j in range(x.size):
+        e[j] = ((bits[j] >> 52) & 0x7FF) - 1023
+        bits[j] = (bits[j] & _MANTISSA) | _EXPONENT_ONE
+    for j in range(x.size):
+        t = x[j] - 1.0
+        x[j] = e[j] + (1.4354105898135015e-05 + t * (1.4415927069109185 + t * (
+            -0.7072563619643073 + t * (0.4115668090200091 + t * (
+                -0.1898364064830249 + t * 0.04392957083091185)))))
+
+
+@njit(cache=True, error_model="numpy")
+def _exp2_lanes(x, e):
+    """``x[j] <- 2**x[j]`` for ``|x| <= 1000`` to 1.1e-7 relative (a quintic fit on
+    the fraction, the integer part into the exponent bits; ``e`` is scratch)."""
+    for j in range(x.size):
+        n = math.floor(x[j])
+        t = x[j] - n
+        e[j] = n
+        x[j] = 0.9999998960218914 + t * (0.6931546159212204 + t * (0.2401407868303925 + t * (
+            0.055863258390762845 + t * (0.00894622494376769 + t * 0.0018951086414103677))))
+    bits = x.view(np.int64)
+    for j in range(x.size):
+        bits[j] += np.int64(e[j]) << 52
+
+
 @njit(cache=True, error_model="numpy")
 def _state_at(W, j, tau, BT, wts, K, G, T, beta, Vx, Vy, V):
     """``(dx, dy, ux, uy)`` of lane ``j`` after the scaled time ``tau`` inside its
@@ -404,9 +439,9 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
     nT = T.size
     t_end = T[nT - 1] if mode == _TRAJECTORY else t_max
     vt = math.sqrt(g / alpha) if alpha > 0 else 0.0
-    lb0 = math.log(rtol) - math.log(N)
-    lb1 = math.log(rtol) - math.log(N + 1)
-    lsafe = math.log(SAFETY)
+    c0, c1 = rtol / N, rtol / (N + 1)
+    lsafe = math.log2(SAFETY)
+    r0, r1, scratch = np.empty(L), np.empty(L), np.empty(L)
     nan = np.nan
     pool = lo
     active = 0
@@ -460,12 +495,18 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
         _resolvent_lanes(ux, uy, alpha, g, vt, N, W, S, D, acc, speed, unit, G, beta)
 
         # -- step sizes (in the time unit of each lane) ----------------------------
+        # the series bound n |omega_n| h^(n-1) <= rtol |omega_1|, n = N, N+1, in base 2
         for j in range(L):
-            a0 = math.log(abs(W[1, j]))
-            a1 = math.log(max(abs(W[N, j]), 1e-300))
-            a2 = math.log(max(abs(W[N + 1, j]), 1e-300))
-            b = min((lb0 + a0 - a1) / (N - 1), (lb1 + a0 - a2) / N) + lsafe
-            hj = math.exp(min(b, 700.0))
+            w1 = abs(W[1, j])
+            r0[j] = min(max(c0 * w1 / max(abs(W[N, j]), 1e-300), 1e-300), 1e300)
+            r1[j] = min(max(c1 * w1 / max(abs(W[N + 1, j]), 1e-300), 1e-300), 1e300)
+        _log2_lanes(r0, scratch)
+        _log2_lanes(r1, scratch)
+        for j in range(L):
+            h[j] = min(r0[j] / (N - 1), r1[j] / N) + lsafe
+        _exp2_lanes(h, scratch)
+        for j in range(L):
+            hj = h[j]
             if alpha > 0:                    # the pole of the velocity behind
                 hj = min(hj, c_quad / (alpha * (speed[j] + vt) * unit[j]))
             else:                            # exact polynomials: a cap of the time scale
