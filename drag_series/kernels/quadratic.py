@@ -441,7 +441,7 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
     vt = math.sqrt(g / alpha) if alpha > 0 else 0.0
     c0, c1 = rtol / N, rtol / (N + 1)
     lsafe = math.log2(SAFETY)
-    r0, r1, scratch = np.empty(L), np.empty(L), np.empty(L)
+    r0, r1, scratch, need = np.empty(L), np.empty(L), np.empty(L), np.empty(L)
     nan = np.nan
     pool = lo
     active = 0
@@ -505,6 +505,19 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
         for j in range(L):
             h[j] = min(r0[j] / (N - 1), r1[j] / N) + lsafe
         _exp2_lanes(h, scratch)
+        # the apex of the relative motion, where its branch points may be within
+        # reach of the bound: while rising, the speed falls, -du_y/dt <= g + alpha s u_y
+        # and |u_x| decays at most like exp(-alpha s t), so that the apex is at least
+        # u_y / (g + alpha s u_y) ahead and delta >= |u_x| exp(-alpha s u_y / g) / g
+        for j in range(L):
+            r0[j] = -min(alpha * speed[j] * abs(uy[j]) / g, 700.0) * 1.4426950408889634
+        _exp2_lanes(r0, scratch)
+        for j in range(L):
+            ahead = uy[j] / (g + alpha * speed[j] * abs(uy[j]))
+            wide = abs(ux[j]) * r0[j] / g
+            far = KAPPA * KAPPA * (ahead * ahead + wide * wide)
+            reach2 = h[j] * unit[j]
+            need[j] = 1.0 if (W[0, j] > 0.0 and far < reach2 * reach2) else 0.0
         for j in range(L):
             hj = h[j]
             if alpha > 0:                    # the pole of the velocity behind
@@ -518,34 +531,27 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
                 continue
             hj = h[j]
             tu = unit[j]
-            # the apex of the relative motion, where it may be within reach of
-            # the bound: while rising, the speed falls, -du_y/dt <= g + alpha s u_y
-            # and |u_x| decays at most like exp(-alpha s t), so that the apex is at
-            # least u_y / (g + alpha s u_y) ahead and delta >= |u_x| e^(-alpha s u_y/g) / g
-            if W[0, j] > 0.0:
-                ahead = uy[j] / (g + alpha * speed[j] * uy[j])
-                wide = abs(ux[j]) * math.exp(-alpha * speed[j] * uy[j] / g) / g
-                if KAPPA * math.hypot(ahead, wide) < hj * tu:
-                    reach = hj / KAPPA
-                    f, df = _horner(W, j, M2, reach)
-                    if f <= 0.0:
-                        # omega is concave and decreasing: Newton's method from the
-                        # right of the root (gravity alone: u_y / g) converges
-                        # monotonically; to full precision where the step may end there
-                        tol = 4e-16 if beta[j] == 0.0 else 1e-3
-                        ta = min(W[0, j] / -W[1, j], reach)
-                        for _ in range(60):
-                            f, df = _horner(W, j, M2, ta)
-                            step = f / df
-                            ta -= step
-                            if abs(step) <= tol * ta:
-                                break
+            if need[j] > 0.0:
+                reach = hj / KAPPA
+                f, df = _horner(W, j, M2, reach)
+                if f <= 0.0:
+                    # omega is concave and decreasing: Newton's method from the
+                    # right of the root (gravity alone: u_y / g) converges
+                    # monotonically; to full precision where the step may end there
+                    tol = 4e-16 if beta[j] == 0.0 else 1e-3
+                    ta = min(W[0, j] / -W[1, j], reach)
+                    for _ in range(60):
                         f, df = _horner(W, j, M2, ta)
-                        t_apex[j] = t[j] + ta * tu
-                        delta[j] = abs(beta[j] / df) * tu
-                        if beta[j] == 0.0 and ta <= hj:
-                            hj = ta
-                            cut[j] = True
+                        step = f / df
+                        ta -= step
+                        if abs(step) <= tol * ta:
+                            break
+                    f, df = _horner(W, j, M2, ta)
+                    t_apex[j] = t[j] + ta * tu
+                    delta[j] = abs(beta[j] / df) * tu
+                    if beta[j] == 0.0 and ta <= hj:
+                        hj = ta
+                        cut[j] = True
             if beta[j] != 0.0 and not math.isnan(t_apex[j]):
                 hj = min(hj, KAPPA * math.hypot(t_apex[j] - t[j], delta[j]) / tu)
             remaining = (t_end - t[j]) / tu
