@@ -59,9 +59,9 @@ def relative_error(got, want):
 T = np.linspace(0.0, 2.0, 41)
 
 
-@pytest.mark.parametrize("ratio", [1e-12, 1e-10, 1e-9, 1e-8, 1e-7])
+@pytest.mark.parametrize("ratio", [1e-300, 1e-20, 1e-16, 1e-12, 1e-10, 1e-9, 1e-8, 1e-7])
 def test_near_vertical_launch_against_the_closed_form(ratio):
-    """ux0/|u0| down to 1e-12 (before: ux0 = 1e-9 had vx off by 6 %, y by 7e-3):
+    """ux0/|u0| down to 1e-300 (before: ux0 = 1e-9 had vx off by 6 %, y by 7e-3):
     every component, the horizontal ones relative to themselves, to 1e-12."""
     p = ds.QuadraticDrag(ratio, 1.0)
     want = vertical_relative_motion(ratio, 1.0, 1.0, 1.0, T)

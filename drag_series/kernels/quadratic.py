@@ -82,6 +82,9 @@ LANES = 64
 BLOCK = 256
 #: safety factor on the series bound of the step
 SAFETY = 0.9
+#: the motion counts as vertical at its apex when the branch points of the speed
+#: lie within VERTICAL times the time to the apex of the real axis
+VERTICAL = 1e-9
 #: steps per launch after which the launch is given up (status 2)
 MAX_STEPS = 100_000
 #: meaning of the status codes returned per launch
@@ -138,19 +141,26 @@ def _horner(W, j, m, tau):
 
 
 @njit(cache=True, error_model="numpy")
-def _resolvent_lanes(ux, uy, alpha, g, vt, N, W, S, D, acc, speed, unit, G, beta):
+def _resolvent_lanes(ux, uy, vertical, alpha, g, vt, N, W, S, D, acc, speed, unit, G, beta,
+                     flipped):
     """The coefficients ``omega_0 .. omega_{N+1}`` (rows of ``W``) of every lane
     (loops over lanes innermost), with the lanes' speed, time unit, ``g`` times
-    the time unit and ``beta`` written into ``speed, unit, G, beta``.
+    the time unit, ``beta`` and whether ``sigma = -omega`` written into ``speed,
+    unit, G, beta, flipped``.
 
     In the speed unit ``c = |u|`` and the time unit ``c / (g + alpha c^2)``, the
     smaller of the times in which gravity and drag change the velocity, every
-    coefficient is of order one, at any scale."""
+    coefficient is of order one, at any scale.  Where the relative velocity is
+    zero, or the lane falls vertically past its apex (``vertical[j]``: ``u_x``
+    below the rounding of ``u_y`` there), ``sigma = -omega`` exactly (in the
+    unit ``c = |u_y|``), and ``u_x`` is carried by the paper's ratio."""
     L = ux.size
     top = (N - 1) // 2
     for j in range(L):
         s = math.sqrt(ux[j] * ux[j] + uy[j] * uy[j])
-        c = s if s > 0.0 else (vt if alpha > 0 else g)
+        flip = vertical[j] or s == 0.0
+        a = abs(uy[j]) if flip else s
+        c = a if a > 0.0 else (vt if alpha > 0 else g)
         tu = c / (g + alpha * c * c)
         speed[j] = s
         unit[j] = tu
@@ -158,7 +168,8 @@ def _resolvent_lanes(ux, uy, alpha, g, vt, N, W, S, D, acc, speed, unit, G, beta
         beta[j] = ux[j] / c
         W[0, j] = uy[j] / c
         W[1, j] = -G[j] / c
-        S[0, j] = s / c
+        S[0, j] = -W[0, j] if flip else s / c
+        flipped[j] = flip
         W[2, j] = -0.5 * alpha * G[j] * tu * S[0, j]
     for n in range(1, N):
         half = (n - 1) // 2
@@ -175,8 +186,8 @@ def _resolvent_lanes(ux, uy, alpha, g, vt, N, W, S, D, acc, speed, unit, G, beta
             for j in range(L):
                 acc[j] += D[n // 2, j]
         for j in range(L):
-            # sigma = -omega exactly where the relative velocity is zero
-            sn = acc[j] if S[0, j] > 0.0 else -W[n, j]
+            # sigma = -omega exactly on the vertical way down
+            sn = -W[n, j] if flipped[j] else acc[j]
             S[n, j] = sn
             W[n + 2, j] = cn * G[j] * unit[j] * sn
         if n <= top:
@@ -196,7 +207,9 @@ def resolvent_coefficients(ux0, uy0, alpha: float, g: float, order: int):
     W, S = np.empty((N + 2, M)), np.empty((N + 1, M))
     D, acc = np.empty(((N + 1) // 2 + 1, M)), np.empty(M)
     speed, unit, G, beta = (np.empty(M) for _ in range(4))
-    _resolvent_lanes(ux, uy, float(alpha), float(g), vt, N, W, S, D, acc, speed, unit, G, beta)
+    vertical, flipped = np.zeros(M, np.bool_), np.zeros(M, np.bool_)
+    _resolvent_lanes(ux, uy, vertical, float(alpha), float(g), vt, N, W, S, D, acc, speed, unit,
+                     G, beta, flipped)
     return W, unit
 
 
@@ -433,7 +446,9 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
     steps = np.zeros(L, np.int64)
     t_apex = np.full(L, np.nan)          # apex of the relative motion (u_y = 0)
     delta = np.zeros(L)                  # |u_x| / g there
-    cut = np.zeros(L, np.bool_)          # the step ends exactly at the apex (u_x = 0)
+    cut = np.zeros(L, np.bool_)          # the step ends exactly at the apex
+    vertical = np.zeros(L, np.bool_)     # falling vertically past the apex (to rounding)
+    flipped = np.zeros(L, np.bool_)
     last = np.zeros(L, np.bool_)
     apex_done = np.zeros(L, np.bool_)
     nT = T.size
@@ -456,6 +471,7 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
                 t[j] = 0.0
                 steps[j] = 0
                 cut[j] = False
+                vertical[j] = False
                 vx0, vy0 = ux0[i] + Vx, uy0[i] + Vy
                 if uy0[i] > 0:
                     t_apex[j] = nan
@@ -492,7 +508,8 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
             break
 
         # -- the resolvent's coefficients omega_0 .. omega_{N+1} (all lanes) ----
-        _resolvent_lanes(ux, uy, alpha, g, vt, N, W, S, D, acc, speed, unit, G, beta)
+        _resolvent_lanes(ux, uy, vertical, alpha, g, vt, N, W, S, D, acc, speed, unit, G, beta,
+                         flipped)
 
         # -- step sizes (in the time unit of each lane) ----------------------------
         # the series bound n |omega_n| h^(n-1) <= rtol |omega_1|, n = N, N+1, in base 2
@@ -537,22 +554,31 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
                 if f <= 0.0:
                     # omega is concave and decreasing: Newton's method from the
                     # right of the root (gravity alone: u_y / g) converges
-                    # monotonically; to full precision where the step may end there
-                    tol = 4e-16 if beta[j] == 0.0 else 1e-3
+                    # monotonically
                     ta = min(W[0, j] / -W[1, j], reach)
-                    for _ in range(60):
+                    tol = 1e-3
+                    for _ in range(100):
                         f, df = _horner(W, j, M2, ta)
                         step = f / df
                         ta -= step
                         if abs(step) <= tol * ta:
+                            f, df = _horner(W, j, M2, ta)
+                            d = abs(beta[j] / df) * tu
+                            if tol > 4e-16 and d <= VERTICAL * ta * tu and ta <= hj:
+                                tol = 4e-16       # the step ends there: full precision
+                                continue
                             break
-                    f, df = _horner(W, j, M2, ta)
                     t_apex[j] = t[j] + ta * tu
                     delta[j] = abs(beta[j] / df) * tu
-                    if beta[j] == 0.0 and ta <= hj:
+                    # branch points within VERTICAL times the time to the apex of
+                    # the real axis: the motion is vertical to rounding there (the
+                    # kink of sigma = |omega| errs by (delta / t)^2), and the step
+                    # ends at the apex
+                    if delta[j] <= VERTICAL * ta * tu and ta <= hj:
                         hj = ta
                         cut[j] = True
-            if beta[j] != 0.0 and not math.isnan(t_apex[j]):
+            if (beta[j] != 0.0 and not vertical[j] and not cut[j]
+                    and not math.isnan(t_apex[j])):
                 hj = min(hj, KAPPA * math.hypot(t_apex[j] - t[j], delta[j]) / tu)
             remaining = (t_end - t[j]) / tu
             last[j] = hj >= remaining
@@ -588,8 +614,9 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
                 nxt[j] = k
             xe, ye, u1, u2 = x[j] + ends[0, j], y[j] + ends[1, j], ends[2, j], ends[3, j]
             if cut[j]:                       # exactly at the apex of a vertical motion
-                u1, u2 = 0.0, 0.0
+                u2 = 0.0
                 cut[j] = False
+                vertical[j] = True
             done = last[j]
             if mode == _TRAJECTORY:
                 k = nxt[j]
