@@ -106,6 +106,21 @@ def test_vertical_launch_is_the_closed_form(Vy):
     assert f.range == 0.0 and f.impact_angle == -90.0
 
 
+@pytest.mark.parametrize("ux0", [1e-300, 1e-20, 1e-9])
+def test_drop_with_a_vanishing_horizontal_speed(ux0):
+    """Released at its apex (uy0 = 0) from a height with a horizontal speed far
+    below the terminal velocity: the fall y = h - ln cosh(t) (alpha = g = 1),
+    u_x = u_x0 / cosh(t) (path length ln cosh t), to rounding."""
+    p = ds.QuadraticDrag(ux0, 0.0)
+    t = np.linspace(0.0, 3.0, 31)
+    x, y, vx, vy = p.trajectory(t)
+    assert np.max(np.abs(y + np.log(np.cosh(t)))) < 1e-14
+    assert np.max(np.abs(vx * np.cosh(t) / ux0 - 1)) < 1e-13
+    assert np.max(np.abs(x / ux0 - 2 * np.arctan(np.tanh(t / 2)))) < 1e-13
+    f = p.flight(height=1.0)
+    assert abs(f.time - math.acosh(math.e)) < 1e-14
+
+
 def test_vertical_launch_downwards_and_at_rest_in_the_fluid():
     """A launch straight down, and one at rest relative to the fluid (u0 = 0,
     sigma = -omega exactly): the fall in closed form."""

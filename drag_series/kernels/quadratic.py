@@ -471,14 +471,17 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
                 t[j] = 0.0
                 steps[j] = 0
                 cut[j] = False
-                vertical[j] = False
                 vx0, vy0 = ux0[i] + Vx, uy0[i] + Vy
                 if uy0[i] > 0:
                     t_apex[j] = nan
                     delta[j] = 0.0
+                    vertical[j] = False
                 else:                        # the (virtual) apex is behind
                     t_apex[j] = uy0[i] / g
                     delta[j] = abs(ux0[i]) / g
+                    # going down with u_x below the rounding of the velocity scale
+                    # (the speed, or the terminal velocity a fall approaches)
+                    vertical[j] = abs(ux0[i]) <= VERTICAL * max(-uy0[i], vt)
                 if mode == _TRAJECTORY:
                     k = 0
                     while k < nT and T[k] <= 0.0:
