@@ -1,5 +1,21 @@
 """Input checks shared by all problems: each raises ``ValueError`` naming the
-parameter and the condition it violates.  Nothing is clipped or guessed."""
+parameter, its value and the condition it violates, before any long
+computation.  Nothing is clipped or guessed.
+
+Supported ranges (measured, see ``tests/test_probes.py``):
+
+* :data:`MAGNITUDE`: every physical parameter (drag constants, gravity,
+  speeds, heights, shear rates, the fluid velocity) is zero where the problem
+  allows it, or of magnitude in ``[1/MAGNITUDE, MAGNITUDE]``.  Within it the
+  products the formulas form (``g/u_x0``, ``alpha*g``, ``alpha*u0**2``, the
+  first integral of Parker's equation) stay far inside float64
+  (``1e-308 .. 1e308``); outside it they overflow or underflow.
+* :data:`MAX_ORDER`: the truncation order of a series.  The engine costs
+  ``O(order**2)`` per launch (about 0.5 s at 2000, float64, one launch; 7 s at
+  ``dps=30``); float64 coefficients of a series of radius ``R`` grow like
+  ``R**-order`` and leave the float64 range at ``order ~ 308/|log10 R|`` (about
+  2800 for the paper's launch), which :meth:`Problem.coefficients` detects.
+"""
 from __future__ import annotations
 
 import numbers
@@ -8,9 +24,17 @@ import numpy as np
 
 MIN_DPS = 15
 
+#: largest truncation order accepted (cost grows as order**2)
+MAX_ORDER = 2000
+
+#: supported magnitude of the physical parameters: |x| in [1/MAGNITUDE, MAGNITUDE] or 0
+MAGNITUDE = 1e100
+
 
 def real_array(name: str, value) -> np.ndarray:
     """``value`` as a float64 array (scalar -> shape ()), required finite."""
+    if np.iscomplexobj(value):
+        raise ValueError(f"{name} must be real, got {value!r}")
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
@@ -41,13 +65,51 @@ def nonnegative(name: str, value, scalar: bool = False):
     return arr
 
 
-def order(value) -> int:
-    """A truncation order: an integer >= 0."""
+def magnitude(name: str, value, zero_allowed: bool = True):
+    """``value`` (checked finite) unchanged, or ``ValueError`` if an entry is
+    not 0 (when allowed) and not of magnitude in ``[1/MAGNITUDE, MAGNITUDE]``."""
+    arr = np.abs(np.asarray(value, dtype=float))
+    inside = (arr >= 1 / MAGNITUDE) & (arr <= MAGNITUDE)
+    if zero_allowed:
+        inside |= arr == 0
+    if not np.all(inside):
+        zero = "0 or " if zero_allowed else ""
+        raise ValueError(f"{name} must be {zero}of magnitude in [{1 / MAGNITUDE:g}, {MAGNITUDE:g}] "
+                         f"(the range the float64 formulas support), got {value!r}")
+    return value
+
+
+def order(value, name: str = "order") -> int:
+    """A truncation order: an integer in ``[0, MAX_ORDER]``."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise ValueError(f"order must be an integer >= 0, got {value!r}")
+        raise ValueError(f"{name} must be an integer >= 0, got {value!r}")
     if value < 0:
-        raise ValueError(f"order must be an integer >= 0, got {value!r}")
+        raise ValueError(f"{name} must be an integer >= 0, got {value!r}")
+    if value > MAX_ORDER:
+        raise ValueError(f"{name} must be <= {MAX_ORDER} (the cost grows as {name}**2 and "
+                         f"float64 coefficients overflow beyond about 2800), got {value!r}")
     return int(value)
+
+
+def tolerance(name: str, value) -> float:
+    """A tolerance or step: a finite real number > 0."""
+    if isinstance(value, bool):
+        raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+    value = real_scalar(name, value)
+    if not value > 0:
+        raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+    return value
+
+
+def pair(name: str, value) -> tuple:
+    """A pair of finite real numbers, e.g. ``fluid_velocity = (Vx, Vy)``."""
+    try:
+        shape = np.shape(value)
+    except ValueError:   # a ragged sequence
+        shape = None
+    if value is None or isinstance(value, (str, bytes)) or shape != (2,):
+        raise ValueError(f"{name} must be a pair of real numbers (x, y), got {value!r}")
+    return tuple(real_scalar(f"{name}[{i}]", v) for i, v in enumerate(value))
 
 
 def dps(value):
@@ -86,3 +148,22 @@ def broadcast(**arrays):
     if len(shape) > 1:
         raise ValueError(f"launch parameters must be scalars or 1-D arrays of shape (M,), got shape {shape}")
     return [np.array(a, dtype=float) for a in out]
+
+
+def float64_coefficients(coefficients, order: int) -> np.ndarray:
+    """``coefficients`` (float64, last axis the index n) unchanged, or
+    ``ValueError`` naming ``order`` and the first index whose coefficient left
+    the normal float64 range: overflow (inf/nan, ``|a_n| > 1.8e308``) or
+    underflow (a nonzero ``|a_n| < 2.2e-308``, whose digits are lost).  The
+    coefficients of a series of radius R behave like ``R**-n``."""
+    a = np.abs(np.asarray(coefficients, dtype=float))
+    tiny = np.finfo(float).tiny
+    bad = ~np.isfinite(a) | ((a > 0) & (a < tiny))
+    if np.any(bad):
+        n = int(np.argmax(np.any(bad.reshape(-1, a.shape[-1]), axis=0)))
+        kind = "overflows" if not np.all(np.isfinite(a[..., n])) else "underflows"
+        raise ValueError(
+            f"order = {order} is too high for float64 here: coefficient {n} {kind} "
+            f"(coefficients grow like R**-n for a radius of convergence R); use an order "
+            f"below {n}, or dps=... for mpmath coefficients, or rescale the units")
+    return coefficients

@@ -137,8 +137,8 @@ class PowerLinearDrag(UniformFluidProblem):
 
     def __init__(self, ux0, uy0, alpha, beta, k, g=1.0, fluid_velocity=(0.0, 0.0)):
         self._set_launch(ux0, uy0, g, fluid_velocity)
-        self.alpha = check.nonnegative("alpha", alpha, scalar=True)
-        self.beta = check.nonnegative("beta", beta, scalar=True)
+        self.alpha = check.magnitude("alpha", check.nonnegative("alpha", alpha, scalar=True))
+        self.beta = check.magnitude("beta", check.nonnegative("beta", beta, scalar=True))
         self.k = check.nonnegative("k", k, scalar=True)
         # physical data, set by schiller_naumann()
         self.diameter = None

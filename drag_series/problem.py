@@ -122,7 +122,11 @@ class Problem:
         """Coefficients ``0..order`` of the resolvent series.
 
         With ``dps=None``: a float64 array of shape ``batch + (order+1,)``,
-        computed for the whole batch at once.  With ``dps=d``: mpmath numbers
+        computed for the whole batch at once; ``ValueError`` if a coefficient
+        overflows or underflows float64 (they grow like ``R**-n``, ``R`` the
+        radius of convergence: for the paper's launch beyond ``order ~ 2800``;
+        see :func:`drag_series._validate.float64_coefficients`).  ``order`` is
+        at most :data:`drag_series._validate.MAX_ORDER`.  With ``dps=d``: mpmath numbers
         computed at ``d`` decimal digits (a list, or for a batch an object array
         of shape ``(M, order+1)``).
         """
@@ -131,10 +135,11 @@ class Problem:
         if dps is None:
             values = {k: np.broadcast_to(v, self.batch_shape).astype(float)
                       for k, v in self._values().items()}
-            coeffs = self._resolvent(**values).coefficients(order)
+            with np.errstate(over="ignore", invalid="ignore", under="ignore"):
+                coeffs = self._resolvent(**values).coefficients(order)
             stacked = np.stack([np.broadcast_to(np.asarray(c, float), self.batch_shape)
                                 for c in coeffs])
-            return np.moveaxis(stacked, 0, -1)
+            return check.float64_coefficients(np.moveaxis(stacked, 0, -1), order)
         if self.batch_shape == ():
             return self._mp_coefficients(self._element(None), order, dps)
         rows = [self._mp_coefficients(self._element(i), order, dps)

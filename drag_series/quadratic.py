@@ -69,12 +69,11 @@ class UniformFluidProblem(Problem):
             raise ValueError(
                 f"ux0 must be > 0 (the paper's condition eq:initcond_ux; ux0 = 0 is "
                 f"purely vertical motion), got {ux0!r}")
-        self.ux0, self.uy0 = check.broadcast(ux0=ux0, uy0=uy0)
-        self.g = check.positive("g", g, scalar=True)
-        if np.shape(fluid_velocity) != (2,):
-            raise ValueError(f"fluid_velocity must be a pair (Vx, Vy), got {fluid_velocity!r}")
-        self.fluid_velocity = tuple(check.real_scalar(n, v) for n, v in
-                                    zip(("fluid_velocity[0]", "fluid_velocity[1]"), fluid_velocity))
+        self.ux0, self.uy0 = check.broadcast(ux0=check.magnitude("ux0", ux0),
+                                             uy0=check.magnitude("uy0", uy0))
+        self.g = check.magnitude("g", check.positive("g", g, scalar=True))
+        self.fluid_velocity = tuple(check.magnitude("fluid_velocity", v)
+                                    for v in check.pair("fluid_velocity", fluid_velocity))
 
     @classmethod
     def from_launch(cls, v0, angle_deg, *args, fluid_velocity=(0.0, 0.0), **kwargs):
@@ -82,12 +81,13 @@ class UniformFluidProblem(Problem):
         the horizontal); :math:`\mathbf u_0 = \mathbf v_0 - \mathbf V`
         (``eq:defRelVel``).  Further arguments are the drag parameters of the
         class's constructor."""
-        v0 = check.nonnegative("v0", v0)
+        v0 = check.magnitude("v0", check.nonnegative("v0", v0))
         angle = check.real_array("angle_deg", angle_deg)
         if not np.all((angle > -90) & (angle < 90)):
             raise ValueError(f"angle_deg must lie in (-90, 90), got {angle_deg!r}")
+        v0, angle = check.broadcast(v0=v0, angle_deg=angle)
         rad = np.deg2rad(angle)
-        Vx, Vy = fluid_velocity
+        Vx, Vy = check.pair("fluid_velocity", fluid_velocity)
         return cls(v0 * np.cos(rad) - Vx, v0 * np.sin(rad) - Vy, *args,
                    fluid_velocity=fluid_velocity, **kwargs)
 
@@ -180,7 +180,7 @@ class QuadraticDrag(UniformFluidProblem):
 
     def __init__(self, ux0, uy0, alpha=1.0, g=1.0, fluid_velocity=(0.0, 0.0)):
         self._set_launch(ux0, uy0, g, fluid_velocity)
-        self.alpha = check.nonnegative("alpha", alpha, scalar=True)
+        self.alpha = check.magnitude("alpha", check.nonnegative("alpha", alpha, scalar=True))
 
     @classmethod
     def from_launch(cls, v0, angle_deg, alpha=1.0, g=1.0, fluid_velocity=(0.0, 0.0)):

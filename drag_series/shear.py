@@ -198,9 +198,11 @@ class ShearFlow(Problem):
                 "gamma must be != 0: gamma = 0 is the uniform-fluid case (Psi(0) = "
                 "ux0/(g*gamma) diverges); use QuadraticDrag(ux0, uy0, alpha, g) instead, "
                 f"got gamma={gamma_given!r}")
-        self.vx0, self.vy0, self.y0, self.gamma = check.broadcast(vx0=vx0, vy0=vy0, y0=y0, gamma=gamma)
-        self.alpha = check.nonnegative("alpha", alpha, scalar=True)
-        self.g = check.positive("g", g, scalar=True)
+        self.vx0, self.vy0, self.y0, self.gamma = check.broadcast(
+            vx0=check.magnitude("vx0", vx0), vy0=check.magnitude("vy0", vy0),
+            y0=check.magnitude("y0", y0), gamma=check.magnitude("gamma", gamma))
+        self.alpha = check.magnitude("alpha", check.nonnegative("alpha", alpha, scalar=True))
+        self.g = check.magnitude("g", check.positive("g", g, scalar=True))
         if not np.all(self.u0 > 0):
             raise ValueError(
                 "the relative initial speed u0 = |(vx0 - gamma*y0, vy0)| must be > 0 "
