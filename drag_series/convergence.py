@@ -1001,8 +1001,10 @@ def radius(problem, method: str = "auto", order: int = 400, dps: int = 60):
     resolvent (``eq:basicproblempowerseriesphi``), see :func:`singularity` for
     ``method``.  ``inf`` when the resolvent equation is linear (``alpha = 0``,
     e.g. :math:`\Phi = t` without drag; Stokes drag).  A batch returns an
-    array."""
+    array (``"direct"`` on QuadraticDrag: vectorised over the batch)."""
     if problem.batch_shape != ():
+        if method in ("auto", "direct") and _is_quadratic(problem) and not _zero_drag(problem):
+            return np.abs(np.asarray(direct_singularity(problem)))
         return np.array([radius(p, method, order, dps) for p in problem.launches()])
     if _zero_drag(problem):
         return math.inf

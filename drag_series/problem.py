@@ -111,6 +111,25 @@ class Problem:
             setattr(out, name, np.asarray(value))
         return out
 
+    def _subset(self, index):
+        """The launches ``index`` (an integer array) of a batch, as one batch of
+        the same class (a single launch stays itself)."""
+        if self.batch_shape == ():
+            return self
+        out = copy.copy(self)
+        for name, value in self._values().items():
+            if np.ndim(value):
+                setattr(out, name, np.array(np.asarray(value)[index], dtype=float))
+        return out
+
+    def radius_lower_bound(self):
+        """A cheap lower bound of the radius of convergence of the resolvent
+        series, per launch (float64 array of the batch shape), used by the
+        guard of :class:`PartialSum`: a time below it needs no radius.  The
+        base class knows no bound (zeros); a problem with a majorant of its
+        resolvent equation overrides it."""
+        return np.zeros(self.batch_shape)
+
     def launches(self):
         """The launches of the batch, one problem each (one for a single launch)."""
         if self.batch_shape == ():
@@ -253,11 +272,19 @@ class PartialSum:
         if self.beyond_radius or t.size == 0:
             return
         tmax = float(np.max(np.abs(t)))
-        R = self.radius
+        # the cheap bound clears most launches; the radius only for the others
+        near = np.flatnonzero(np.atleast_1d(tmax >= self.problem.radius_lower_bound()))
+        if near.size == 0:
+            return
+        if self._radius is not None or self.problem.batch_shape == ():
+            R = np.atleast_1d(self.radius)[near]
+        else:
+            from .convergence import radius
+            R = np.atleast_1d(np.asarray(radius(self.problem._subset(near)), dtype=float))
         if np.all(tmax < R):
             return
         worst = float(np.min(R))
-        which = "" if R.ndim == 0 else f" of launch {int(np.argmin(R))}"
+        which = "" if self.problem.batch_shape == () else f" of launch {int(near[np.argmin(R)])}"
         raise ValueError(
             f"t = {tmax:.6g} lies at or beyond the radius of convergence R = {worst:.6g}{which} "
             f"of the series of the resolvent, where the partial sum does not converge: use "

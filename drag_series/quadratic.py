@@ -202,6 +202,27 @@ class QuadraticDrag(UniformFluidProblem):
     def _simplify(expr):
         return sympy.factor(sympy.trigsimp(sympy.simplify(expr)))
 
+    def radius_lower_bound(self):
+        r"""A rigorous lower bound :math:`T \le R` of the radius of convergence,
+        per launch (float64, vectorised):
+
+        .. math:: T = \frac{2u_0/g}{1 + \sqrt{1 + 4\alpha u_0^2/g}},
+            \quad\text{the root of}\quad T + \alpha u_0 T^2 = u_0/g .
+
+        In Parker's variable :math:`w = (g\Phi - u_{y,0})/u_{x,0}`,
+        :math:`\ddot w = \alpha g\sqrt{1+w^2}`, :math:`w(0) = w_0`,
+        :math:`\dot w(0) = g/u_{x,0}`, whose only singularities are the branch
+        points :math:`w = \pm i`, at distance :math:`\rho = u_0/u_{x,0}` from
+        :math:`w_0`.  While :math:`|w - w_0| \le r < \rho`,
+        :math:`|\sqrt{1+w^2}| \le \rho + r`, so along every ray
+        :math:`|w(t) - w_0| \le (g/u_{x,0})|t| + \alpha g(\rho + r)|t|^2/2 < r`
+        for :math:`|t| < T` and ``r`` close to :math:`\rho`: ``w`` cannot reach a
+        branch point inside the disc.  Measured: ``T/R`` lies between 0.3 and
+        1 for speeds 1e-3..1e6 and angles -80..80 degrees (1 for slow launches,
+        0.64..0.69 for fast ones)."""
+        u0 = np.hypot(self.ux0, self.uy0)
+        return 2 * (u0 / self.g) / (1 + np.sqrt(1 + 4 * self.alpha * u0 ** 2 / self.g))
+
     # -- the original equations of motion --------------------------------------------
     def equations_of_motion(self, t, state, lib=np):
         r"""Right-hand side of the original system (``eq:basicproblemodevec``)
