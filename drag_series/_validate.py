@@ -150,18 +150,20 @@ def broadcast(**arrays):
     return [np.array(a, dtype=float) for a in out]
 
 
-def float64_coefficients(coefficients, order: int) -> np.ndarray:
-    """``coefficients`` (float64, last axis the index n) unchanged, or
-    ``ValueError`` naming ``order`` and the first index whose coefficient left
-    the normal float64 range: overflow (inf/nan, ``|a_n| > 1.8e308``) or
-    underflow (a nonzero ``|a_n| < 2.2e-308``, whose digits are lost).  The
-    coefficients of a series of radius R behave like ``R**-n``."""
+def float64_coefficients(coefficients, order: int, first: int = 0) -> np.ndarray:
+    """``coefficients`` (float64, last axis the index n from ``first`` on)
+    unchanged, or ``ValueError`` naming ``order`` and the first index whose
+    coefficient left the normal float64 range: overflow (inf/nan,
+    ``|a_n| > 1.8e308``) or underflow (a nonzero ``|a_n| < 2.2e-308``, whose
+    digits are lost).  The coefficients of a series of radius R behave like
+    ``R**-n``."""
     a = np.abs(np.asarray(coefficients, dtype=float))
     tiny = np.finfo(float).tiny
     bad = ~np.isfinite(a) | ((a > 0) & (a < tiny))
     if np.any(bad):
-        n = int(np.argmax(np.any(bad.reshape(-1, a.shape[-1]), axis=0)))
-        kind = "overflows" if not np.all(np.isfinite(a[..., n])) else "underflows"
+        i = int(np.argmax(np.any(bad.reshape(-1, a.shape[-1]), axis=0)))
+        kind = "overflows" if not np.all(np.isfinite(a[..., i])) else "underflows"
+        n = first + i
         raise ValueError(
             f"order = {order} is too high for float64 here: coefficient {n} {kind} "
             f"(coefficients grow like R**-n for a radius of convergence R); use an order "

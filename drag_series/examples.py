@@ -230,8 +230,20 @@ def _first_root(f, t_end, n=400):
     if not below.size or below[0] == 0:
         return float("nan")
     i = below[0]
-    return brentq(lambda s: float(f(np.array([s]))[0]), t[i - 1], t[i],
-                  xtol=1e-15 * t[i], rtol=4 * np.finfo(float).eps)
+
+    def f_at(s):
+        return float(f(np.array([s]))[0])
+
+    # the sign change may sit within rounding of a grid point, where f on the grid
+    # and f at a single time (a different quadrature) disagree in sign: bracket it
+    # one grid step wider on either side
+    lo, hi = t[max(i - 2, 0)], t[min(i + 1, n - 1)]
+    f_lo, f_hi = f_at(lo), f_at(hi)
+    if not (f_lo > 0 >= f_hi):
+        return float(t[i])
+    if f_hi == 0:
+        return float(hi)
+    return brentq(f_at, lo, hi, xtol=1e-15 * t[i], rtol=4 * np.finfo(float).eps)
 
 
 def weak_drag_flight(problem, velocity=limits.tsuboi_velocity, horizon=2.0,
@@ -292,6 +304,9 @@ def approximation_ranges(problem) -> dict:
     :func:`drag_series.reference.flight_events`."""
     _require_still_air(problem)
     _launch_velocity(problem)
+    if not problem.alpha > 0:
+        raise ValueError(f"approximation_ranges needs alpha > 0 (the flat-trajectory "
+                         f"approximations divide by alpha), got alpha={problem.alpha!r}")
     f = problem.flight()
     r = reference.flight_events(problem, t_max=10 * vacuum_flight(problem).time)
     return {

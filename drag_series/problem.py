@@ -154,11 +154,14 @@ class Problem:
         if dps is None:
             values = {k: np.broadcast_to(v, self.batch_shape).astype(float)
                       for k, v in self._values().items()}
+            resolvent = self._resolvent(**values)
+            coeffs = []
             with np.errstate(over="ignore", invalid="ignore", under="ignore"):
-                coeffs = self._resolvent(**values).coefficients(order)
-            stacked = np.stack([np.broadcast_to(np.asarray(c, float), self.batch_shape)
-                                for c in coeffs])
-            return check.float64_coefficients(np.moveaxis(stacked, 0, -1), order)
+                for n in range(order + 1):   # stop at the first coefficient out of range
+                    coeffs.append(np.broadcast_to(np.asarray(resolvent.coefficient(n), float),
+                                                  self.batch_shape))
+                    check.float64_coefficients(np.stack(coeffs[-1:], axis=-1), order, first=n)
+            return np.moveaxis(np.stack(coeffs), 0, -1)
         if self.batch_shape == ():
             return self._mp_coefficients(self._element(None), order, dps)
         rows = [self._mp_coefficients(self._element(i), order, dps)

@@ -253,7 +253,11 @@ class PhiPartialSum(PartialSum):
         return self.resolvent(t, 1)
 
     def relative_velocity(self, t):
-        r"""``(ux, uy)``: the velocity relative to the fluid, a ratio of series."""
+        r"""``(ux, uy)``: the velocity relative to the fluid, a ratio of series;
+        needs ``order >= 1`` (:math:`\phi_0 \equiv 0`)."""
+        if self.order < 1:
+            raise ValueError(f"order must be >= 1 for the velocity (phi of the partial sum "
+                             f"of order 0 is 0, the velocity ux0/phi undefined), got {self.order}")
         p = self.problem
         Phi, phi = self.Phi(t), self.phi(t)
         ux = _expand(p.ux0, phi) / phi

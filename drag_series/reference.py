@@ -29,6 +29,9 @@ __all__ = ["solve", "Solution", "METHODS", "flight_events", "FlightEvents"]
 
 METHODS = ("DOP853", "RK4", "mpmath")
 
+#: most steps of the fixed-step RK4 method per launch (about a minute of work)
+MAX_RK4_STEPS = 10 ** 6
+
 
 @dataclass
 class Solution:
@@ -107,8 +110,9 @@ def solve(problem, t, method: str = "DOP853", rtol: float = 1e-12,
     t : array_like
         Output times, non-decreasing and ``>= 0``.
     method : ``"DOP853"``, ``"RK4"`` or ``"mpmath"``
-    rtol, atol : tolerances for DOP853.
-    dt : step of the fixed-step RK4 method.
+    rtol, atol : tolerances for DOP853 (finite, > 0).
+    dt : step of the fixed-step RK4 method (finite, > 0, at most
+        ``MAX_RK4_STEPS`` steps to the last time).
     dps : decimal digits for ``"mpmath"``.
     """
     if method not in METHODS:
@@ -117,11 +121,13 @@ def solve(problem, t, method: str = "DOP853", rtol: float = 1e-12,
     t_flat = t_in.ravel()
     if t_flat.size and (np.any(t_flat < 0) or np.any(np.diff(t_flat) < 0)):
         raise ValueError("t must be non-decreasing and >= 0")
-    if not (rtol > 0):
-        raise ValueError(f"rtol must be > 0, got {rtol!r}")
-    if not (dt > 0):
-        raise ValueError(f"dt must be > 0, got {dt!r}")
+    rtol, atol, dt = (check.tolerance(name, value) for name, value in
+                      (("rtol", rtol), ("atol", atol), ("dt", dt)))
     dps = check.dps(dps)
+    tmax = float(t_flat.max()) if t_flat.size else 0.0
+    if method == "RK4" and tmax / dt > MAX_RK4_STEPS:
+        raise ValueError(f"dt = {dt!r} would take {tmax / dt:.3g} RK4 steps to t = {tmax:g}, "
+                         f"more than MAX_RK4_STEPS = {MAX_RK4_STEPS:g}; use a larger dt or DOP853")
     results = [_one(p, t_flat, method, rtol, atol, dt, dps) for p in problem.launches()]
     states = np.stack([r[0] for r in results])  # (M, K, 4)
     batch = problem.batch_shape
@@ -157,9 +163,8 @@ def flight_events(problem, t_max: float = 100.0, rtol: float = 1e-12,
     never taken for a landing.  Raises ``ValueError`` if a launch has not
     landed by ``t_max``.
     """
-    t_max = check.real_scalar("t_max", t_max)
-    if not (t_max > 0):
-        raise ValueError(f"t_max must be > 0, got {t_max!r}")
+    t_max, rtol, atol = (check.tolerance(name, value) for name, value in
+                         (("t_max", t_max), ("rtol", rtol), ("atol", atol)))
     out = []
     for p in problem.launches():
         x0, y0, vx0, vy0 = (float(np.asarray(c)) for c in p.initial_state())

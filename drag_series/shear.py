@@ -107,14 +107,24 @@ def characteristic_roots(alpha, g, gamma, dps: int = 30) -> np.ndarray:
     if alpha == 0:
         return np.zeros(3, dtype=complex)
     with mpmath.workdps(dps + 10):
-        a2 = (mpmath.mpf(alpha) * g) ** 2
+        # scaled cubic: with c = alpha g/gamma^2 and mu = gamma^2 sigma m, the cubic
+        # mu^3 = a2 (gm2 + mu) reads m^3 = p m + q, p = c^2/sigma^2, q = c^2/sigma^3;
+        # sigma = max(c, c^(2/3)) keeps p, q <= 1 for any scale (polyroots would not
+        # converge for alpha g = 1e300 unscaled)
         gm2 = mpmath.mpf(gamma) ** 2
-        mus = mpmath.polyroots([1, 0, -a2, -a2 * gm2], maxsteps=200, extraprec=4 * dps)
-        disc = 4 * a2 ** 3 - 27 * a2 ** 2 * gm2 ** 2   # > 0: three real roots mu
+        c = mpmath.mpf(alpha) * g / gm2
+        sigma = max(c, mpmath.cbrt(c) ** 2)
+        p, q = (c / sigma) ** 2, c ** 2 / sigma ** 3
+        ms = sorted(mpmath.polyroots([1, 0, -p, -q], maxsteps=200, extraprec=4 * dps),
+                    key=abs, reverse=True)
+        # the smallest root to full relative precision from m1 m2 m3 = q (polyroots
+        # gets it only to an absolute accuracy, 0 when q is tiny)
+        ms[2] = q / (ms[0] * ms[1])
+        disc = 4 * p ** 3 - 27 * q ** 2   # > 0: three real roots mu
         tol = mpmath.mpf(10) ** (5 - dps)
         out = []
-        for mu in mus:
-            mu = mpmath.mpc(mu)
+        for m in ms:
+            mu = mpmath.mpc(m) * gm2 * sigma
             if disc >= 0 or abs(mu.imag) <= tol * abs(mu):   # a real root mu
                 mu = mpmath.mpc(mu.real, 0)
             lam = mpmath.sqrt(mu)
@@ -125,6 +135,9 @@ def characteristic_roots(alpha, g, gamma, dps: int = 30) -> np.ndarray:
             if not (re > 0 or (re == 0 and cube.imag > 0)):
                 lam = -lam
             out.append(complex(lam))
+    if not all(np.isfinite(z) for z in out):
+        raise ValueError(f"the characteristic roots for alpha*g = {alpha * g!r}, gamma = {gamma!r} "
+                         f"are beyond float64 (|lambda| ~ sqrt(alpha*g), or (alpha*g*|gamma|)^(1/3))")
     out.sort(key=lambda z: (-round(z.real, 12), -z.imag))
     return np.array(out, dtype=complex)
 
