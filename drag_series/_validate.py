@@ -4,9 +4,11 @@ computation.  Nothing is clipped or guessed.
 
 Supported ranges (measured, see ``tests/test_probes.py``):
 
-* :data:`MAGNITUDE`: every physical parameter (drag constants, gravity,
-  speeds, heights, shear rates, the fluid velocity) is zero where the problem
-  allows it, or of magnitude in ``[1/MAGNITUDE, MAGNITUDE]``.  Within it the
+* :data:`MAGNITUDE`: every physical parameter (drag constants, gravity, the
+  initial speed relative to the fluid, heights, shear rates, the speed of the
+  fluid) is zero where the problem allows it, or of magnitude in
+  ``[1/MAGNITUDE, MAGNITUDE]`` (a velocity component may be anything finite:
+  only the speed is limited).  Within it the
   products the formulas form (``g/u_x0``, ``alpha*g``, ``alpha*u0**2``, the
   first integral of Parker's equation) stay far inside float64
   (``1e-308 .. 1e308``); outside it they overflow or underflow.
@@ -23,12 +25,17 @@ import numbers
 import numpy as np
 
 MIN_DPS = 15
+#: most decimal digits accepted (mpmath's cost grows faster than linearly with them)
+MAX_DPS = 1000
 
 #: largest truncation order accepted (cost grows as order**2)
 MAX_ORDER = 2000
 
+#: most samples of a grid that a function builds itself (e.g. ``n_times``)
+MAX_SAMPLES = 10 ** 5
+
 #: supported magnitude of the physical parameters: |x| in [1/MAGNITUDE, MAGNITUDE] or 0
-MAGNITUDE = 1e100
+MAGNITUDE = 1e50
 
 
 def real_array(name: str, value) -> np.ndarray:
@@ -42,6 +49,17 @@ def real_array(name: str, value) -> np.ndarray:
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} must be finite, got {value!r}")
     return arr
+
+
+def complex_scalar(name: str, value) -> complex:
+    """``value`` as a finite complex number (a complex time, a guess)."""
+    try:
+        z = complex(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a complex number, got {value!r}") from None
+    if not (np.isfinite(z.real) and np.isfinite(z.imag)):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return z
 
 
 def real_scalar(name: str, value) -> float:
@@ -74,8 +92,11 @@ def magnitude(name: str, value, zero_allowed: bool = True):
         inside |= arr == 0
     if not np.all(inside):
         zero = "0 or " if zero_allowed else ""
+        flat = np.ravel(np.asarray(value, dtype=float))
+        i = int(np.argmin(np.ravel(inside)))
+        where = f" at index {i}" if np.ndim(value) else ""
         raise ValueError(f"{name} must be {zero}of magnitude in [{1 / MAGNITUDE:g}, {MAGNITUDE:g}] "
-                         f"(the range the float64 formulas support), got {value!r}")
+                         f"(the range the float64 formulas support), got {flat[i]:g}{where}")
     return value
 
 
@@ -88,6 +109,15 @@ def order(value, name: str = "order") -> int:
     if value > MAX_ORDER:
         raise ValueError(f"{name} must be <= {MAX_ORDER} (the cost grows as {name}**2 and "
                          f"float64 coefficients overflow beyond about 2800), got {value!r}")
+    return int(value)
+
+
+def count(name: str, value, minimum: int = 1, maximum: int = MAX_SAMPLES) -> int:
+    """A number of samples: an integer in ``[minimum, maximum]`` (the memory of
+    the arrays it sizes grows with it)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) \
+            or not minimum <= value <= maximum:
+        raise ValueError(f"{name} must be an integer in [{minimum}, {maximum}], got {value!r}")
     return int(value)
 
 
@@ -113,13 +143,14 @@ def pair(name: str, value) -> tuple:
 
 
 def dps(value):
-    """Decimal digits for mpmath: None (float64) or an integer >= MIN_DPS."""
+    """Decimal digits for mpmath: None (float64) or an integer in
+    ``[MIN_DPS, MAX_DPS]``."""
     if value is None:
         return None
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise ValueError(f"dps must be an integer >= {MIN_DPS} (or None for float64), got {value!r}")
-    if value < MIN_DPS:
-        raise ValueError(f"dps must be an integer >= {MIN_DPS} (or None for float64), got {value!r}")
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) \
+            or not MIN_DPS <= value <= MAX_DPS:
+        raise ValueError(f"dps must be an integer in [{MIN_DPS}, {MAX_DPS}] (or None for "
+                         f"float64), got {value!r}")
     return int(value)
 
 
@@ -150,16 +181,20 @@ def broadcast(**arrays):
     return [np.array(a, dtype=float) for a in out]
 
 
-def float64_coefficients(coefficients, order: int, first: int = 0) -> np.ndarray:
+def float64_coefficients(coefficients, order: int, first: int = 0,
+                         underflow: bool = False) -> np.ndarray:
     """``coefficients`` (float64, last axis the index n from ``first`` on)
     unchanged, or ``ValueError`` naming ``order`` and the first index whose
     coefficient left the normal float64 range: overflow (inf/nan,
     ``|a_n| > 1.8e308``) or underflow (a nonzero ``|a_n| < 2.2e-308``, whose
-    digits are lost).  The coefficients of a series of radius R behave like
-    ``R**-n``."""
+    digits are lost, or ``underflow=True``: the computation of the first
+    coefficient given underflowed, e.g. to 0).  The coefficients of a series of
+    radius R behave like ``R**-n``."""
     a = np.abs(np.asarray(coefficients, dtype=float))
     tiny = np.finfo(float).tiny
     bad = ~np.isfinite(a) | ((a > 0) & (a < tiny))
+    if underflow:
+        bad[..., 0] = True
     if np.any(bad):
         i = int(np.argmax(np.any(bad.reshape(-1, a.shape[-1]), axis=0)))
         kind = "overflows" if not np.all(np.isfinite(a[..., i])) else "underflows"

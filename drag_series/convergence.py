@@ -475,6 +475,7 @@ def coefficient_amplitude(a, t_star: complex, exponent: float = 2.5, terms: int 
     :math:`\{\cos n\vartheta, \sin n\vartheta\}\times\{1, n^{-1}, \dots\}`
     over the last ``window`` coefficients."""
     a = _check_coefficients(_mp_list(a), window + 2, "coefficient_amplitude")
+    t_star = check.complex_scalar("t_star", t_star)
     R, th = abs(t_star), math.atan2(t_star.imag, t_star.real)
     N = len(a) - 1
     rows, rhs = [], []
@@ -756,6 +757,7 @@ def continue_resolvent(problem, t, dps: int = 30, order: int = 30):
     order = check.order(order)
     if order < 4:
         raise ValueError(f"order must be >= 4, got {order}")
+    t = check.complex_scalar("t", t)
     with mpmath.workdps(dps):
         ux0, uy0, alpha, g = (mpmath.mpf(float(v)) for v in _parker_data(problem))
         target = mpmath.mpc(t)
@@ -820,7 +822,7 @@ def continued_singularity(problem, guess=None, dps: int = 30, fraction: float = 
     if not (0 < fraction < 1):
         raise ValueError(f"fraction must lie in (0, 1), got {fraction!r}")
     dps = check.dps(dps)
-    t = complex(direct_singularity(problem)) if guess is None else complex(guess)
+    t = complex(direct_singularity(problem)) if guess is None else check.complex_scalar("guess", guess)
     with mpmath.workdps(dps):
         ux0, uy0, alpha, g = (mpmath.mpf(float(v)) for v in _parker_data(problem))
         tol = mpmath.mpf(10) ** (-(dps - 5)) if tol is None else mpmath.mpf(tol)
@@ -900,6 +902,8 @@ def original_singularity(problem, guess, rtol: float = 1e-12, atol: float = 1e-1
     Returns a complex.
     """
     check.single_launch(problem, "original_singularity")
+    guess = check.complex_scalar("guess", guess)
+    rtol, atol = check.tolerance("rtol", rtol), check.tolerance("atol", atol)
     x0 = np.array([complex(np.asarray(c)) for c in problem.initial_state()])
 
     def state_at(t1):

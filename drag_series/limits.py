@@ -172,8 +172,7 @@ def flat_error_map(v0=1.0, angles_deg=None, n_times=60, alpha=1.0, g=1.0) -> Fla
     ``angles_deg`` defaults to 23 angles from 5 to 60 degrees."""
     from . import reference
     from .quadratic import QuadraticDrag
-    if isinstance(n_times, bool) or not isinstance(n_times, (int, np.integer)) or n_times < 1:
-        raise ValueError(f"n_times must be an integer >= 1, got {n_times!r}")
+    n_times = check.count("n_times", n_times, maximum=10 ** 4)
     check.positive("v0", v0, scalar=True)
     if angles_deg is None:
         angles_deg = np.linspace(5.0, 60.0, 23)
@@ -315,6 +314,7 @@ def small_angle_expansion(expr, order):
     consistently in :math:`\varepsilon` with :math:`u_{y,0}\to\varepsilon u_{y,0}`,
     :math:`t\to\varepsilon t` (both :math:`u_{y,0}/u_{x,0}` and :math:`gt/u_{x,0}`
     small), keeping terms up to :math:`\varepsilon^{\rm order}`."""
+    order = check.order(order)
     S = SYMBOLS
     eps = sympy.Symbol("epsilon", positive=True)
     scaled = expr.subs({S["uy0"]: eps * S["uy0"], S["t"]: eps * S["t"]}, simultaneous=True)
@@ -361,6 +361,9 @@ def weak_drag_error(approximation, alphas, t, v0=1.0, angle_deg=10.0, g=1.0, **o
     ``angle_deg`` in still fluid.  Returns an array of the shape of ``alphas``."""
     from . import reference
     from .quadratic import QuadraticDrag
+    if not callable(approximation):
+        raise TypeError(f"approximation must be a velocity function (problem, t) -> (ux, uy), "
+                        f"got {approximation!r}")
     alphas = check.real_array("alphas", alphas)
     if alphas.ndim != 1 or not np.all(alphas >= 0):
         raise ValueError(f"alphas must be a 1-D array of drag constants >= 0, got {alphas!r}")

@@ -142,6 +142,10 @@ def implicit_time(problem, w, epsrel: float = 1e-13):
     Single launches only.
     """
     ux0, uy0, alpha, g = _single(problem, "implicit_time")
+    epsrel = check.tolerance("epsrel", epsrel)
+    if epsrel < 1e-14:
+        raise ValueError(f"epsrel must be >= 1e-14 (scipy quad's limit is 50 machine epsilons), "
+                         f"got {epsrel!r}")
     w_arr = check.real_array("w", w)
     w0 = -uy0 / ux0
     if np.any(w_arr < w0):

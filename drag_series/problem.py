@@ -155,12 +155,17 @@ class Problem:
             values = {k: np.broadcast_to(v, self.batch_shape).astype(float)
                       for k, v in self._values().items()}
             resolvent = self._resolvent(**values)
-            coeffs = []
-            with np.errstate(over="ignore", invalid="ignore", under="ignore"):
-                for n in range(order + 1):   # stop at the first coefficient out of range
-                    coeffs.append(np.broadcast_to(np.asarray(resolvent.coefficient(n), float),
-                                                  self.batch_shape))
-                    check.float64_coefficients(np.stack(coeffs[-1:], axis=-1), order, first=n)
+            coeffs, underflows = [], []
+            previous = np.seterrcall(lambda *_: underflows.append(True))
+            try:
+                with np.errstate(over="ignore", invalid="ignore", under="call"):
+                    for n in range(order + 1):   # stop at the first coefficient out of range
+                        coeffs.append(np.broadcast_to(np.asarray(resolvent.coefficient(n), float),
+                                                      self.batch_shape))
+                        check.float64_coefficients(np.stack(coeffs[-1:], axis=-1), order,
+                                                   first=n, underflow=bool(underflows))
+            finally:
+                np.seterrcall(previous)
             return np.moveaxis(np.stack(coeffs), 0, -1)
         if self.batch_shape == ():
             return self._mp_coefficients(self._element(None), order, dps)

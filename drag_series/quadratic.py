@@ -69,11 +69,11 @@ class UniformFluidProblem(Problem):
             raise ValueError(
                 f"ux0 must be > 0 (the paper's condition eq:initcond_ux; ux0 = 0 is "
                 f"purely vertical motion), got {ux0!r}")
-        self.ux0, self.uy0 = check.broadcast(ux0=check.magnitude("ux0", ux0),
-                                             uy0=check.magnitude("uy0", uy0))
+        self.ux0, self.uy0 = check.broadcast(ux0=ux0, uy0=uy0)
+        check.magnitude("u0 = |(ux0, uy0)|", np.hypot(self.ux0, self.uy0))
         self.g = check.magnitude("g", check.positive("g", g, scalar=True))
-        self.fluid_velocity = tuple(check.magnitude("fluid_velocity", v)
-                                    for v in check.pair("fluid_velocity", fluid_velocity))
+        self.fluid_velocity = check.pair("fluid_velocity", fluid_velocity)
+        check.magnitude("|fluid_velocity|", np.hypot(*self.fluid_velocity))
 
     @classmethod
     def from_launch(cls, v0, angle_deg, *args, fluid_velocity=(0.0, 0.0), **kwargs):

@@ -212,14 +212,14 @@ class ShearFlow(Problem):
                 "ux0/(g*gamma) diverges); use QuadraticDrag(ux0, uy0, alpha, g) instead, "
                 f"got gamma={gamma_given!r}")
         self.vx0, self.vy0, self.y0, self.gamma = check.broadcast(
-            vx0=check.magnitude("vx0", vx0), vy0=check.magnitude("vy0", vy0),
-            y0=check.magnitude("y0", y0), gamma=check.magnitude("gamma", gamma))
+            vx0=vx0, vy0=vy0, y0=check.magnitude("y0", y0), gamma=check.magnitude("gamma", gamma))
         self.alpha = check.magnitude("alpha", check.nonnegative("alpha", alpha, scalar=True))
         self.g = check.magnitude("g", check.positive("g", g, scalar=True))
         if not np.all(self.u0 > 0):
             raise ValueError(
                 "the relative initial speed u0 = |(vx0 - gamma*y0, vy0)| must be > 0 "
                 f"(the square root in eq:velprofred vanishes at t = 0), got u0={self.u0!r}")
+        check.magnitude("u0 = |(vx0 - gamma*y0, vy0)|", self.u0)
 
     # -- derived launch quantities --------------------------------------------------
     @property
@@ -305,6 +305,7 @@ class ShearFlow(Problem):
         launch.  Returns ``(y, vx, vy, log_phi)`` at the times ``t`` (1-D,
         non-decreasing, ``>= 0``), an independent route to :math:`\phi`."""
         check.single_launch(self, "solve_with_phi")
+        rtol, atol = check.tolerance("rtol", rtol), check.tolerance("atol", atol)
         t = check.times("t", t)
         if t.ndim != 1 or np.any(t < 0) or np.any(np.diff(t) < 0):
             raise ValueError("t must be a 1-D non-decreasing array of times >= 0")
