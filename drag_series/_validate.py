@@ -8,10 +8,12 @@ Supported ranges (measured, see ``tests/test_probes.py``):
   initial speed relative to the fluid, heights, shear rates, the speed of the
   fluid) is zero where the problem allows it, or of magnitude in
   ``[1/MAGNITUDE, MAGNITUDE]`` (a velocity component may be anything finite:
-  only the speed is limited).  Within it the
-  products the formulas form (``g/u_x0``, ``alpha*g``, ``alpha*u0**2``, the
-  first integral of Parker's equation) stay far inside float64
-  (``1e-308 .. 1e308``); outside it they overflow or underflow.
+  only the speed is limited).  Measured by ``benchmarks/scale_range.py`` on a
+  grid of alpha, g, u0 at ``10**(-20, -10, 0, 10, 20)`` and three angles: the
+  radius and ``flight()`` are right (scaling law ``t ~ 1/sqrt(alpha g)``,
+  ``v ~ sqrt(g/alpha)``) or raise; at ``alpha = g = 1e-50`` ``flight()`` was
+  30% wrong without a warning, at ``1e+-100`` the radius overflows
+  (``(g/u_x0)**2``).
 * :data:`MAX_ORDER`: the truncation order of a series.  The engine costs
   ``O(order**2)`` per launch (about 0.5 s at 2000, float64, one launch; 7 s at
   ``dps=30``); float64 coefficients of a series of radius ``R`` grow like
@@ -22,6 +24,7 @@ from __future__ import annotations
 
 import numbers
 
+import mpmath
 import numpy as np
 
 MIN_DPS = 15
@@ -35,7 +38,7 @@ MAX_ORDER = 2000
 MAX_SAMPLES = 10 ** 5
 
 #: supported magnitude of the physical parameters: |x| in [1/MAGNITUDE, MAGNITUDE] or 0
-MAGNITUDE = 1e50
+MAGNITUDE = 1e20
 
 
 def real_array(name: str, value) -> np.ndarray:
@@ -51,8 +54,13 @@ def real_array(name: str, value) -> np.ndarray:
     return arr
 
 
-def complex_scalar(name: str, value) -> complex:
-    """``value`` as a finite complex number (a complex time, a guess)."""
+def complex_scalar(name: str, value):
+    """``value`` as a finite complex number (a complex time, a guess); an
+    mpmath number is returned unchanged (its digits kept)."""
+    if isinstance(value, (mpmath.mpf, mpmath.mpc)):
+        if not mpmath.isfinite(value):
+            raise ValueError(f"{name} must be finite, got {value!r}")
+        return value
     try:
         z = complex(value)
     except (TypeError, ValueError):

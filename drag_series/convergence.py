@@ -822,7 +822,10 @@ def continued_singularity(problem, guess=None, dps: int = 30, fraction: float = 
     if not (0 < fraction < 1):
         raise ValueError(f"fraction must lie in (0, 1), got {fraction!r}")
     dps = check.dps(dps)
-    t = complex(direct_singularity(problem)) if guess is None else check.complex_scalar("guess", guess)
+    if guess is None:
+        t = complex(direct_singularity(problem))
+    else:
+        t = complex(check.complex_scalar("guess", guess))
     with mpmath.workdps(dps):
         ux0, uy0, alpha, g = (mpmath.mpf(float(v)) for v in _parker_data(problem))
         tol = mpmath.mpf(10) ** (-(dps - 5)) if tol is None else mpmath.mpf(tol)

@@ -71,7 +71,7 @@ class UniformFluidProblem(Problem):
                 f"purely vertical motion), got {ux0!r}")
         self.ux0, self.uy0 = check.broadcast(ux0=ux0, uy0=uy0)
         check.magnitude("u0 = |(ux0, uy0)|", np.hypot(self.ux0, self.uy0))
-        self.g = check.magnitude("g", check.positive("g", g, scalar=True))
+        self.g = check.magnitude("g", check.positive("g", g, scalar=True), zero_allowed=False)
         self.fluid_velocity = check.pair("fluid_velocity", fluid_velocity)
         check.magnitude("|fluid_velocity|", np.hypot(*self.fluid_velocity))
 

@@ -214,7 +214,7 @@ class ShearFlow(Problem):
         self.vx0, self.vy0, self.y0, self.gamma = check.broadcast(
             vx0=vx0, vy0=vy0, y0=check.magnitude("y0", y0), gamma=check.magnitude("gamma", gamma))
         self.alpha = check.magnitude("alpha", check.nonnegative("alpha", alpha, scalar=True))
-        self.g = check.magnitude("g", check.positive("g", g, scalar=True))
+        self.g = check.magnitude("g", check.positive("g", g, scalar=True), zero_allowed=False)
         if not np.all(self.u0 > 0):
             raise ValueError(
                 "the relative initial speed u0 = |(vx0 - gamma*y0, vy0)| must be > 0 "

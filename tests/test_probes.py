@@ -54,7 +54,8 @@ REFUSALS = [
     ("alpha None", lambda: Q(1.0, 1.0, alpha=None), ValueError, ["alpha", "None"]),
     ("g zero", lambda: Q(1.0, 1.0, g=0.0), ValueError, ["g", "> 0"]),
     ("g 1e300", lambda: Q(1.0, 1.0, g=1e300), ValueError, ["g", "1e+300"]),
-    ("g 1e50 flight-size ok, 1e51 not", lambda: Q(1.0, 1.0, g=1e51), ValueError, ["g", "1e+51"]),
+    ("g just above the range", lambda: Q(1.0, 1.0, g=1.01e20), ValueError, ["g", "1.01e+20"]),
+    ("g just below the range", lambda: Q(1.0, 1.0, g=0.99e-20), ValueError, ["g", "9.9e-21"]),
     ("fluid_velocity None", lambda: Q(1.0, 1.0, fluid_velocity=None), ValueError,
      ["fluid_velocity", "pair", "None"]),
     ("fluid_velocity (nan, 0)", lambda: Q(1.0, 1.0, fluid_velocity=(NAN, 0.0)), ValueError,
@@ -190,7 +191,7 @@ def first_out_of_float64(scale, order):
     return None
 
 
-@pytest.mark.parametrize("scale, kind", [(1e50, "overflows"), (1e-30, "underflows")])
+@pytest.mark.parametrize("scale, kind", [(1e20, "overflows"), (1e-20, "underflows")])
 def test_coefficient_out_of_float64_is_named(scale, kind):
     # with alpha = g = scale the velocity unit is 1 and the time unit 1/scale
     problem = Q.from_launch(**PAPER, alpha=scale, g=scale)
