@@ -168,6 +168,9 @@ class QuadraticDrag(UniformFluidProblem):
     Units are arbitrary but consistent; with ``alpha = g = 1`` (the paper's
     choice) velocities are in units of the terminal velocity
     :math:`v_\infty = \sqrt{g/\alpha}` and times in :math:`v_\infty/g`.
+    Supported: ``alpha`` = 0 or, like ``g``, the speed :math:`u_0` and the
+    fluid speed, of magnitude in ``[1e-20, 1e20]``
+    (:data:`drag_series._validate.MAGNITUDE`); outside, ``ValueError``.
 
     Examples
     --------
