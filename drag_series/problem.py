@@ -111,6 +111,25 @@ class Problem:
             setattr(out, name, np.asarray(value))
         return out
 
+    def _subset(self, index):
+        """The launches ``index`` (an integer array) of a batch, as one batch of
+        the same class (a single launch stays itself)."""
+        if self.batch_shape == ():
+            return self
+        out = copy.copy(self)
+        for name, value in self._values().items():
+            if np.ndim(value):
+                setattr(out, name, np.array(np.asarray(value)[index], dtype=float))
+        return out
+
+    def radius_lower_bound(self):
+        """A cheap lower bound of the radius of convergence of the resolvent
+        series, per launch (float64 array of the batch shape), used by the
+        guard of :class:`PartialSum`: a time below it needs no radius.  The
+        base class knows no bound (zeros); a problem with a majorant of its
+        resolvent equation overrides it."""
+        return np.zeros(self.batch_shape)
+
     def launches(self):
         """The launches of the batch, one problem each (one for a single launch)."""
         if self.batch_shape == ():
@@ -122,7 +141,11 @@ class Problem:
         """Coefficients ``0..order`` of the resolvent series.
 
         With ``dps=None``: a float64 array of shape ``batch + (order+1,)``,
-        computed for the whole batch at once.  With ``dps=d``: mpmath numbers
+        computed for the whole batch at once; ``ValueError`` if a coefficient
+        overflows or underflows float64 (they grow like ``R**-n``, ``R`` the
+        radius of convergence: for the paper's launch beyond ``order ~ 2800``;
+        see :func:`drag_series._validate.float64_coefficients`).  ``order`` is
+        at most :data:`drag_series._validate.MAX_ORDER`.  With ``dps=d``: mpmath numbers
         computed at ``d`` decimal digits (a list, or for a batch an object array
         of shape ``(M, order+1)``).
         """
@@ -131,10 +154,19 @@ class Problem:
         if dps is None:
             values = {k: np.broadcast_to(v, self.batch_shape).astype(float)
                       for k, v in self._values().items()}
-            coeffs = self._resolvent(**values).coefficients(order)
-            stacked = np.stack([np.broadcast_to(np.asarray(c, float), self.batch_shape)
-                                for c in coeffs])
-            return np.moveaxis(stacked, 0, -1)
+            resolvent = self._resolvent(**values)
+            coeffs, underflows = [], []
+            previous = np.seterrcall(lambda *_: underflows.append(True))
+            try:
+                with np.errstate(over="ignore", invalid="ignore", under="call"):
+                    for n in range(order + 1):   # stop at the first coefficient out of range
+                        coeffs.append(np.broadcast_to(np.asarray(resolvent.coefficient(n), float),
+                                                      self.batch_shape))
+                        check.float64_coefficients(np.stack(coeffs[-1:], axis=-1), order,
+                                                   first=n, underflow=bool(underflows))
+            finally:
+                np.seterrcall(previous)
+            return np.moveaxis(np.stack(coeffs), 0, -1)
         if self.batch_shape == ():
             return self._mp_coefficients(self._element(None), order, dps)
         rows = [self._mp_coefficients(self._element(i), order, dps)
@@ -270,11 +302,19 @@ class PartialSum:
         if self.beyond_radius or t.size == 0:
             return
         tmax = float(np.max(np.abs(t)))
-        R = self.radius
+        # the cheap bound clears most launches; the radius only for the others
+        near = np.flatnonzero(np.atleast_1d(tmax >= self.problem.radius_lower_bound()))
+        if near.size == 0:
+            return
+        if self._radius is not None or self.problem.batch_shape == ():
+            R = np.atleast_1d(self.radius)[near]
+        else:
+            from .convergence import radius
+            R = np.atleast_1d(np.asarray(radius(self.problem._subset(near)), dtype=float))
         if np.all(tmax < R):
             return
         worst = float(np.min(R))
-        which = "" if R.ndim == 0 else f" of launch {int(np.argmin(R))}"
+        which = "" if self.problem.batch_shape == () else f" of launch {int(near[np.argmin(R)])}"
         raise ValueError(
             f"t = {tmax:.6g} lies at or beyond the radius of convergence R = {worst:.6g}{which} "
             f"of the series of the resolvent, where the partial sum does not converge: use "

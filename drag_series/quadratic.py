@@ -133,11 +133,10 @@ class UniformFluidProblem(Problem):
                 f"ux0 must be > 0 (the paper's condition eq:initcond_ux; ux0 = 0 is "
                 f"purely vertical motion), got {ux0!r}")
         self.ux0, self.uy0 = check.broadcast(ux0=ux0, uy0=uy0)
-        self.g = check.positive("g", g, scalar=True)
-        if np.shape(fluid_velocity) != (2,):
-            raise ValueError(f"fluid_velocity must be a pair (Vx, Vy), got {fluid_velocity!r}")
-        self.fluid_velocity = tuple(check.real_scalar(n, v) for n, v in
-                                    zip(("fluid_velocity[0]", "fluid_velocity[1]"), fluid_velocity))
+        check.magnitude("u0 = |(ux0, uy0)|", np.hypot(self.ux0, self.uy0))
+        self.g = check.magnitude("g", check.positive("g", g, scalar=True), zero_allowed=False)
+        self.fluid_velocity = check.pair("fluid_velocity", fluid_velocity)
+        check.magnitude("|fluid_velocity|", np.hypot(*self.fluid_velocity))
 
     @classmethod
     def from_launch(cls, v0, angle_deg, *args, fluid_velocity=(0.0, 0.0), **kwargs):
@@ -145,14 +144,15 @@ class UniformFluidProblem(Problem):
         the horizontal); :math:`\mathbf u_0 = \mathbf v_0 - \mathbf V`
         (``eq:defRelVel``).  Further arguments are the drag parameters of the
         class's constructor."""
-        v0 = check.nonnegative("v0", v0)
+        v0 = check.magnitude("v0", check.nonnegative("v0", v0))
         angle = check.real_array("angle_deg", angle_deg)
         if not np.all((angle >= -90) & (angle <= 90)):
             raise ValueError(f"angle_deg must lie in [-90, 90], got {angle_deg!r}")
+        v0, angle = check.broadcast(v0=v0, angle_deg=angle)
         # exact at the vertical (np.cos(pi/2) is 6e-17, not 0)
         cos = np.where(np.abs(angle) == 90, 0.0, np.cos(np.deg2rad(angle)))
         sin = np.sin(np.deg2rad(angle))
-        Vx, Vy = fluid_velocity
+        Vx, Vy = check.pair("fluid_velocity", fluid_velocity)
         return cls(v0 * cos - Vx, v0 * sin - Vy, *args,
                    fluid_velocity=fluid_velocity, **kwargs)
 
@@ -237,6 +237,9 @@ class QuadraticDrag(UniformFluidProblem):
     Units are arbitrary but consistent; with ``alpha = g = 1`` (the paper's
     choice) velocities are in units of the terminal velocity
     :math:`v_\infty = \sqrt{g/\alpha}` and times in :math:`v_\infty/g`.
+    Supported: ``alpha`` = 0 or, like ``g``, the speed :math:`u_0` and the
+    fluid speed, of magnitude in ``[1e-20, 1e20]``
+    (:data:`drag_series._validate.MAGNITUDE`); outside, ``ValueError``.
 
     Examples
     --------
@@ -249,7 +252,7 @@ class QuadraticDrag(UniformFluidProblem):
 
     def __init__(self, ux0, uy0, alpha=1.0, g=1.0, fluid_velocity=(0.0, 0.0)):
         self._set_launch(ux0, uy0, g, fluid_velocity, horizontal_required=False)
-        self.alpha = check.nonnegative("alpha", alpha, scalar=True)
+        self.alpha = check.magnitude("alpha", check.nonnegative("alpha", alpha, scalar=True))
 
     # -- the drivers' protocol ---------------------------------------------------------
     def kernel_parameters(self):
@@ -294,6 +297,27 @@ class QuadraticDrag(UniformFluidProblem):
         import sympy
         return sympy.factor(sympy.trigsimp(sympy.simplify(expr)))
 
+    def radius_lower_bound(self):
+        r"""A rigorous lower bound :math:`T \le R` of the radius of convergence,
+        per launch (float64, vectorised):
+
+        .. math:: T = \frac{2u_0/g}{1 + \sqrt{1 + 4\alpha u_0^2/g}},
+            \quad\text{the root of}\quad T + \alpha u_0 T^2 = u_0/g .
+
+        In Parker's variable :math:`w = (g\Phi - u_{y,0})/u_{x,0}`,
+        :math:`\ddot w = \alpha g\sqrt{1+w^2}`, :math:`w(0) = w_0`,
+        :math:`\dot w(0) = g/u_{x,0}`, whose only singularities are the branch
+        points :math:`w = \pm i`, at distance :math:`\rho = u_0/u_{x,0}` from
+        :math:`w_0`.  While :math:`|w - w_0| \le r < \rho`,
+        :math:`|\sqrt{1+w^2}| \le \rho + r`, so along every ray
+        :math:`|w(t) - w_0| \le (g/u_{x,0})|t| + \alpha g(\rho + r)|t|^2/2 < r`
+        for :math:`|t| < T` and ``r`` close to :math:`\rho`: ``w`` cannot reach a
+        branch point inside the disc.  Measured: ``T/R`` lies between 0.3 and
+        1 for speeds 1e-3..1e6 and angles -80..80 degrees (1 for slow launches,
+        0.64..0.69 for fast ones)."""
+        u0 = np.hypot(self.ux0, self.uy0)
+        return 2 * (u0 / self.g) / (1 + np.sqrt(1 + 4 * self.alpha * u0 ** 2 / self.g))
+
     # -- the original equations of motion --------------------------------------------
     def equations_of_motion(self, t, state, lib=np):
         r"""Right-hand side of the original system (``eq:basicproblemodevec``)
@@ -324,7 +348,11 @@ class PhiPartialSum(PartialSum):
         return self.resolvent(t, 1)
 
     def relative_velocity(self, t):
-        r"""``(ux, uy)``: the velocity relative to the fluid, a ratio of series."""
+        r"""``(ux, uy)``: the velocity relative to the fluid, a ratio of series;
+        needs ``order >= 1`` (:math:`\phi_0 \equiv 0`)."""
+        if self.order < 1:
+            raise ValueError(f"order must be >= 1 for the velocity (phi of the partial sum "
+                             f"of order 0 is 0, the velocity ux0/phi undefined), got {self.order}")
         p = self.problem
         Phi, phi = self.Phi(t), self.phi(t)
         ux = _expand(p.ux0, phi) / phi

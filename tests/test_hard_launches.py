@@ -106,7 +106,7 @@ def test_vertical_launch_is_the_closed_form(Vy):
     assert f.range == 0.0 and f.impact_angle == -90.0
 
 
-@pytest.mark.parametrize("ux0", [1e-300, 1e-20, 1e-9])
+@pytest.mark.parametrize("ux0", [1e-19, 1e-15, 1e-9])
 def test_drop_with_a_vanishing_horizontal_speed(ux0):
     """Released at its apex (uy0 = 0) from a height with a horizontal speed far
     below the terminal velocity: the fall y = h - ln cosh(t) (alpha = g = 1),
