@@ -439,18 +439,20 @@ def _miss(u, h, X, Y, theta, rtol):
     """``y(X) - Y`` for launches at angles ``theta`` [rad] (paper's units):
     the height above the target where the trajectory passes ``x = X``; for a
     trajectory landing before ``X`` (range ``R < X``), the continuous
-    continuation ``(R - X) - Y < 0``.  Returns it and the times at ``x = X``."""
+    continuation ``(R - X) - Y < 0``.  Returns it, the times at ``x = X``
+    (the landing time where ``R < X``: at a root that is ``R = X``, ``Y = 0``)
+    and whether ``R >= X``."""
     theta = np.atleast_1d(theta)
     p = QuadraticDrag.from_launch(u, np.degrees(theta), alpha=1.0, g=1.0)
     f = _series_flight(p, h, rtol, _t_max(u, h, 0.0))
     R, T = np.atleast_1d(f.range), np.atleast_1d(f.time)
-    out, times = R - X - Y, np.full(theta.shape, np.nan)
+    out, times = R - X - Y, T.copy()
     reach = R >= X
     if reach.any():
         q = QuadraticDrag.from_launch(u, np.degrees(theta[reach]), alpha=1.0, g=1.0)
         t, y = _at_x(q, X, T[reach])
         out[reach], times[reach] = y + h - Y, t
-    return out, times
+    return out, times, reach
 
 
 def aim(speed, alpha, target, g=examples.G, height=0.0, rtol=1e-12) -> Aim:
@@ -497,7 +499,7 @@ def aim(speed, alpha, target, g=examples.G, height=0.0, rtol=1e-12) -> Aim:
                                options={"xatol": 1e-10})
         top = -best.fun
         if not top >= 0:
-            reached = np.isfinite(_miss(u, h, X, Y, np.array([best.x]), rtol)[1][0])
+            reached = _miss(u, h, X, Y, np.array([best.x]), rtol)[2][0]
             where = (f"the highest trajectory passes x = {tx:g} m at y = "
                      f"{(top + Y) * s.length:.6g} m" if reached else
                      f"the longest range is {(top + Y + X) * s.length:.6g} m")
