@@ -40,7 +40,8 @@ from . import continuation, examples
 from .quadratic import QuadraticDrag
 
 __all__ = ["SPEED_RATIO", "MAX_HEIGHT_RATIO", "Scales", "BallisticFlight", "OptimalAngle",
-           "Aim", "OutOfReach", "drag_constant", "flight", "vertical_flight", "optimal_angle",
+           "Aim", "OutOfReach", "drag_constant", "flight", "trajectory", "radius", "vertical_flight", "vacuum_flight", "optimal_angle",
+           "vacuum_optimal_angle",
            "aim", "range_table"]
 
 #: the supported launch speeds, as ratios v0/v_t to the terminal velocity (0 only from a height)
@@ -155,9 +156,9 @@ def drag_constant(*, terminal_velocity=None, alpha=None, k=None, mass=None, diam
     if terminal_velocity is not None:
         vt = check.positive("terminal_velocity", terminal_velocity, scalar=True)
         alpha = g / vt / vt
-        if not alpha >= _TINY:
+        if not _TINY <= alpha <= sys.float_info.max:
             raise ValueError(f"terminal_velocity = {terminal_velocity!r} m/s gives alpha = "
-                             f"g/v_t^2 = {alpha!r} 1/m, below the normal float64 range")
+                             f"g/v_t^2 = {alpha!r} 1/m, outside the normal float64 range")
         return alpha
     if alpha is not None:
         return check.positive("alpha", alpha, scalar=True)
@@ -314,6 +315,31 @@ def flight(speed, angle, alpha, g=examples.G, height=0.0, wind=(0.0, 0.0),
                            si(f.impact_speed, V), si(f.impact_angle, 1.0))
 
 
+def trajectory(speed, angle, alpha, t, g=examples.G, height=0.0, wind=(0.0, 0.0),
+               rtol=1e-12):
+    """``(x, y, vx, vy)`` [m, m above the ground, m/s] at the times ``t`` [s,
+    >= 0, any shape] of ONE launch (scalars ``speed``, ``angle``), continued
+    past the landing (:func:`drag_series.continuation.trajectory`, computed in
+    the paper's units)."""
+    s = Scales.of(alpha, g)
+    h = _height(height, s)
+    problem, _ = _launches(check.real_scalar("speed", speed), check.real_scalar("angle", angle),
+                           s, h, wind)
+    t = check.times("t", t)
+    x, y, vx, vy = continuation.trajectory(problem, t / s.time, rtol=rtol)
+    return x * s.length, (y + h) * s.length, vx * s.speed, vy * s.speed
+
+
+def radius(speed, angle, alpha, g=examples.G, wind=(0.0, 0.0)) -> float:
+    """The convergence radius [s] of the paper's series of Phi about the
+    launch (:func:`drag_series.convergence.radius`, in the paper's units)."""
+    from . import convergence
+    s = Scales.of(alpha, g)
+    problem, _ = _launches(check.real_scalar("speed", speed), check.real_scalar("angle", angle),
+                           s, 1.0, wind)   # height 1: any angle and speed; R does not depend on it
+    return float(convergence.radius(problem)) * s.time
+
+
 def _vertical_times(u, h):
     """Rise time and fall time (paper's units) of a launch straight up at ``u``
     from the height ``h``: ``arctan(u)`` and ``arcosh(exp(y_apex))``."""
@@ -345,6 +371,37 @@ def vertical_flight(speed, alpha, g=examples.G, height=0.0) -> BallisticFlight:
     impact = math.sqrt(-math.expm1(-2.0 * top))
     return BallisticFlight((rise + fall) * s.time, 0.0, rise * s.time, top * s.length, 0.0, 0.0,
                            impact * s.speed, -90.0)
+
+
+def vacuum_flight(speed, angle, g=examples.G, height=0.0) -> BallisticFlight:
+    r"""The same launch without air, in closed form (the parabola from
+    ``(0, height)``): :math:`T = (v_{y,0} + \sqrt{v_{y,0}^2 + 2gh})/g`,
+    :math:`X = v_{x,0}T`, apex at :math:`\max(v_{y,0}, 0)/g`, impact speed
+    :math:`\sqrt{v_0^2 + 2gh}`.  Scalars only."""
+    speed = check.nonnegative("speed", speed, scalar=True)
+    angle = float(_angles(check.real_scalar("angle", angle)))
+    g = check.positive("g", g, scalar=True)
+    height = check.nonnegative("height", height, scalar=True)
+    th = math.radians(angle)
+    vx, vy = speed * math.cos(th), speed * math.sin(th)
+    if angle == 90:
+        vx = 0.0
+    root = math.sqrt(vy * vy + 2 * g * height)
+    T = (vy + root) / g if vy + root > 0 else 0.0
+    ta = max(vy, 0.0) / g
+    return BallisticFlight(T, vx * T, ta, height + max(vy, 0.0) ** 2 / (2 * g), vx * ta,
+                           abs(vx) if vy > 0 else speed, math.hypot(vx, root),
+                           math.degrees(math.atan2(-root, vx)))
+
+
+def vacuum_optimal_angle(speed, g=examples.G, height=0.0) -> OptimalAngle:
+    r"""Without air: :math:`\tan\theta = v_0/\sqrt{v_0^2 + 2gh}`, range
+    :math:`(v_0/g)\sqrt{v_0^2 + 2gh}`."""
+    speed = check.positive("speed", speed, scalar=True)
+    g = check.positive("g", g, scalar=True)
+    height = check.nonnegative("height", height, scalar=True)
+    root = math.sqrt(speed * speed + 2 * g * height)
+    return OptimalAngle(math.degrees(math.atan2(speed, root)), speed / g * root)
 
 
 # ---------------------------------------------------------------------------

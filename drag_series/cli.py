@@ -1,19 +1,32 @@
-r"""The command line: ``python -m drag_series flight ...``.
+r"""The command line: ``python -m drag_series COMMAND ...``, SI units.
 
-Given a launch in physical units (SI), what happens?  ``flight`` prints the
-time of flight, the range, the apex time and height of the projectile under
-quadratic drag (from :meth:`~drag_series.problem.Problem.flight`: the paper's series
-``eq:Phiterms`` re-expanded along the motion), the convergence radius of the
-series of :math:`\Phi` about the launch (:func:`drag_series.convergence.radius`)
-and whether that one series covers the whole flight, and the flight without
-air for comparison; ``--plot FILE.png`` draws the trajectory against the
-vacuum parabola, ``--json`` prints the same numbers for machines.
+* ``flight``: time of flight, range, apex (time, height above the ground,
+  distance, speed), impact speed and angle of one launch from the height
+  ``--height`` under quadratic drag, against the flight without air, and the
+  convergence radius of the series of :math:`\Phi` about the launch
+  (:func:`drag_series.convergence.radius`) with whether that one series covers
+  the whole flight; ``--plot FILE.png`` draws the trajectory;
+* ``optimal-angle``: the launch angle of longest range and that range
+  (:func:`drag_series.ballistics.optimal_angle`);
+* ``aim``: the launch angles through a point (:func:`drag_series.ballistics.aim`);
+* ``table``: flights over a range of angles or speeds, one batch
+  (:func:`drag_series.ballistics.range_table`), as text, CSV or JSON.
 
-Physics in SI units: :math:`\alpha = g/v_t^2` from ``--terminal-velocity``, or
-:math:`\alpha = C_d\varrho A/(2m)`, :math:`A = \pi d^2/4`, from ``--mass``,
-``--diameter``, ``--drag-coefficient`` and ``--air-density``
-(:mod:`drag_series.examples`).  Bad input ends the program with exit status 2
-and a one-line message on stderr.
+Every command takes ``--json``.  The drag is given in ONE of three ways:
+``--terminal-velocity`` :math:`v_t` (:math:`\alpha = g/v_t^2`),
+``--drag-constant`` :math:`\alpha` [1/m], or ``--mass``, ``--drag-coefficient``
+and ``--diameter`` (sphere) or ``--cross-section`` (:math:`\alpha = C_d\varrho A/(2m)`).
+
+Valid domain, checked before computing: finite numbers; the speed ratio
+:math:`v_0/v_t` and the wind :math:`|V|/v_t` in
+:data:`drag_series.ballistics.SPEED_RATIO`; :math:`\alpha h` at most
+:data:`drag_series.ballistics.MAX_HEIGHT_RATIO`; the scales :math:`v_t`,
+:math:`1/\alpha`, :math:`v_t/g` normal float64 numbers.
+
+Exit status: 0 success; 1 output not written (``--plot`` file not writable, or
+the output pipe closed, e.g. ``| head -1``: then the program ends quietly);
+2 bad input (one line ``error: ...`` on stderr), including a target out of
+reach.
 
 Example::
 
@@ -24,23 +37,28 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
-import warnings
 
 import numpy as np
 
-from . import _validate as check
-from . import examples
+from . import ballistics, examples
 
 __all__ = ["main", "build_parser", "flight_report", "format_report", "plot_flight",
-           "InputError"]
+           "InputError", "parse_range"]
 
 #: exit status of bad input (argparse's convention)
 EXIT_INPUT = 2
-#: exit status when the output file cannot be written
+#: exit status when the output (file or pipe) cannot be written
 EXIT_OUTPUT = 1
-#: longest flight [s] that ``flight`` follows before it gives up
-MAX_FLIGHT_TIME = 1000.0
+#: at most this many rows in a table
+MAX_ROWS = 10_000
+
+EXIT_CODES = ("exit status: 0 success; 1 output not written (--plot file not writable, or the "
+              "output pipe closed: the program then ends quietly); 2 bad input, one line "
+              "'error: ...' on stderr (also: target out of reach, drag given twice, height < 0, "
+              "input outside the supported domain v0/v_t in [%g, %g], alpha*height <= %g)"
+              % (*ballistics.SPEED_RATIO, ballistics.MAX_HEIGHT_RATIO))
 
 
 class InputError(ValueError):
@@ -65,51 +83,96 @@ def _finite(text: str) -> float:
     return value
 
 
+def parse_range(text: str, option: str = "--angles") -> np.ndarray:
+    """``START:STOP:STEP`` (STOP included when reached, STEP > 0), or a comma
+    list ``A,B,C``, as an array; ``InputError`` naming ``option`` otherwise."""
+    try:
+        if ":" in text:
+            start, stop, step = (float(p) for p in text.split(":"))
+            if not all(map(math.isfinite, (start, stop, step))) or not step > 0 \
+                    or not stop >= start:
+                raise InputError
+            n = math.floor((stop - start) / step * (1 + 1e-12)) + 1
+            if n > MAX_ROWS:
+                raise InputError(f"{option} {text!r} gives {n} rows, more than {MAX_ROWS}")
+            return start + step * np.arange(n)
+        values = np.array([float(p) for p in text.split(",")])
+        if not np.all(np.isfinite(values)):
+            raise InputError
+        return values
+    except InputError as err:
+        if str(err):
+            raise
+    except ValueError:
+        pass
+    raise InputError(f"{option} must be START:STOP:STEP (STEP > 0, STOP >= START) or a list "
+                     f"A,B,C of finite numbers, got {text!r}")
+
+
+def _add_drag(p):
+    drag = p.add_argument_group("drag, in exactly one way: --terminal-velocity, "
+                                "--drag-constant, or --mass, --drag-coefficient and "
+                                "--diameter (or --cross-section)")
+    drag.add_argument("--terminal-velocity", type=_finite, metavar="VT",
+                      help="terminal velocity v_t, in m/s (> 0); alpha = g/v_t^2")
+    drag.add_argument("--drag-constant", type=_finite, metavar="ALPHA",
+                      help="quadratic drag constant alpha, in 1/m (> 0): "
+                           "dv/dt = -alpha |v| v + g")
+    drag.add_argument("--mass", type=_finite, metavar="M",
+                      help="mass of the projectile, in kg (> 0)")
+    drag.add_argument("--diameter", type=_finite, metavar="D",
+                      help="diameter of a spherical projectile, in m (> 0); A = pi D^2/4")
+    drag.add_argument("--cross-section", type=_finite, metavar="A",
+                      help="cross-section A of the projectile, in m^2 (> 0), instead of "
+                           "--diameter")
+    drag.add_argument("--drag-coefficient", type=_finite, metavar="CD",
+                      help="drag coefficient C_d, dimensionless (> 0); alpha = C_d rho A/(2 M)")
+    drag.add_argument("--air-density", type=_finite, metavar="RHO",
+                      help=f"density rho of the air, in kg/m^3 (> 0; default "
+                           f"{examples.AIR_DENSITY}; only with --mass)")
+
+
+def _add_common(p, angle=True, height_help="launch height above the ground, in m (>= 0; "
+                                           "default 0); the projectile lands on the ground"):
+    launch = p.add_argument_group("launch")
+    launch.add_argument("--speed", type=_finite, required=True, metavar="V0",
+                        help="launch speed |v0| relative to the ground, in m/s (> 0)")
+    if angle:
+        launch.add_argument("--angle", type=_finite, required=True, metavar="DEG",
+                            help="launch angle above the horizontal, in degrees, in [-90, 90] "
+                                 "(90: straight up; <= 0 needs --height > 0)")
+    launch.add_argument("--height", type=_finite, default=0.0, metavar="H", help=height_help)
+    launch.add_argument("--g", type=_finite, default=examples.G, metavar="G",
+                        help=f"gravitational acceleration, in m/s^2 (> 0; default {examples.G})")
+    _add_drag(p)
+
+
+def _add_json(p, what="the results"):
+    p.add_argument("--json", action="store_true",
+                   help=f"print {what} as JSON (lengths in m, times in s, speeds in m/s, "
+                        "angles in degrees) instead of text")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The parser of ``python -m drag_series`` with its subcommands."""
     parser = _Parser(
         prog="python -m drag_series",
         description="Projectile motion with quadratic drag from the power series of "
-                    "Ray & Froehlich (2015), in SI units.")
+                    "Ray & Froehlich (2015), in SI units.", epilog=EXIT_CODES)
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     f = sub.add_parser(
-        "flight", help="time of flight, range and apex of a launch from the ground",
-        description="Time of flight, range, apex and the convergence radius of the "
-                    "series of Phi for a launch from the ground (y = 0) under quadratic "
-                    "drag, compared with the flight without air.  Give the drag either "
-                    "as --terminal-velocity or as --mass, --diameter and "
-                    "--drag-coefficient of a sphere.",
+        "flight", help="time of flight, range, apex and impact of one launch",
+        description="Time of flight, range, apex (time, height above the ground, distance, "
+                    "speed), impact speed and angle of a launch from (0, --height) onto the "
+                    "ground y = 0 under quadratic drag, compared with the flight without "
+                    "air, and the convergence radius of the series of Phi about the launch.",
         epilog="Example: python -m drag_series flight --speed 40 --angle 60 "
-               "--terminal-velocity 40 --plot my_launch.png")
-    launch = f.add_argument_group("launch")
-    launch.add_argument("--speed", type=_finite, required=True, metavar="V0",
-                        help="launch speed |v0| relative to the ground, in m/s (> 0)")
-    launch.add_argument("--angle", type=_finite, required=True, metavar="DEG",
-                        help="launch angle above the horizontal, in degrees, in (0, 90) "
-                             "(the paper allows (-90, 90); from the ground an angle "
-                             "<= 0 lands at once)")
-    launch.add_argument("--g", type=_finite, default=examples.G, metavar="G",
-                        help=f"gravitational acceleration, in m/s^2 (> 0; default {examples.G})")
-    drag = f.add_argument_group("drag (either --terminal-velocity, or --mass, --diameter "
-                                "and --drag-coefficient)")
-    drag.add_argument("--terminal-velocity", type=_finite, metavar="VT",
-                      help="terminal velocity v_t, in m/s (> 0); alpha = g/v_t^2")
-    drag.add_argument("--mass", type=_finite, metavar="M",
-                      help="mass of the projectile, in kg (> 0)")
-    drag.add_argument("--diameter", type=_finite, metavar="D",
-                      help="diameter of the (spherical) projectile, in m (> 0); "
-                           "cross-section A = pi D^2/4")
-    drag.add_argument("--drag-coefficient", type=_finite, metavar="CD",
-                      help="drag coefficient C_d, dimensionless (> 0); "
-                           "alpha = C_d rho A/(2 M)")
-    drag.add_argument("--air-density", type=_finite, default=examples.AIR_DENSITY,
-                      metavar="RHO", help="density rho of the air, in kg/m^3 (> 0; default "
-                                          f"{examples.AIR_DENSITY}; used with --mass)")
+               "--terminal-velocity 40 --plot my_launch.png.  " + EXIT_CODES)
+    _add_common(f)
     wind = f.add_argument_group("wind (uniform fluid velocity V)")
     wind.add_argument("--wind-x", type=_finite, default=0.0, metavar="VX",
                       help="horizontal wind velocity, in m/s (default 0; positive: "
-                           "tail wind); the horizontal speed relative to the air "
-                           "V0 cos(angle) - VX must be > 0")
+                           "tail wind)")
     wind.add_argument("--wind-y", type=_finite, default=0.0, metavar="VY",
                       help="vertical wind velocity, in m/s (default 0; positive: updraft, which "
                            "must be weaker than the terminal velocity)")
@@ -117,95 +180,175 @@ def build_parser() -> argparse.ArgumentParser:
     out.add_argument("--plot", metavar="FILE.png",
                      help="write a PNG figure of the trajectory and the vacuum parabola "
                           "(axes in m) to FILE.png")
-    out.add_argument("--json", action="store_true",
-                     help="print the results as JSON (lengths in m, times in s) "
-                          "instead of text")
+    _add_json(out)
+
+    o = sub.add_parser(
+        "optimal-angle", help="the launch angle of longest range, and that range",
+        description="The launch angle of longest range over level ground (still air) and "
+                    "that range, with and without air.",
+        epilog="Example: python -m drag_series optimal-angle --speed 40 "
+               "--terminal-velocity 30.  " + EXIT_CODES)
+    _add_common(o, angle=False)
+    _add_json(o, "the angle and range")
+
+    a = sub.add_parser(
+        "aim", help="the launch angles that pass through a point",
+        description="The launch angles (low and high, when both exist) whose trajectories "
+                    "(still air) pass through the point (--target-x, --target-y), and the "
+                    "times to reach it.",
+        epilog="Example: python -m drag_series aim --speed 40 --terminal-velocity 30 "
+               "--target-x 60 --target-y 5.  " + EXIT_CODES)
+    _add_common(a, angle=False)
+    a.add_argument("--target-x", type=_finite, required=True, metavar="X",
+                   help="horizontal distance of the target from the launch, in m (> 0)")
+    a.add_argument("--target-y", type=_finite, required=True, metavar="Y",
+                   help="height of the target above the ground, in m (>= 0)")
+    _add_json(a, "the angles and times")
+
+    t = sub.add_parser(
+        "table", help="flights over a range of angles or speeds (one batch)",
+        description="Time of flight, range, apex and impact for many launches (still air), "
+                    "computed as one batch: --angles with --speed, or --speeds with --angle.",
+        epilog="Example: python -m drag_series table --speed 40 --terminal-velocity 30 "
+               "--angles 10:80:5 --csv.  " + EXIT_CODES)
+    launch = t.add_argument_group("launches (--speed with --angles, or --angle with --speeds)")
+    launch.add_argument("--speed", type=_finite, metavar="V0", help="launch speed, in m/s (> 0)")
+    launch.add_argument("--angles", metavar="A:B:STEP",
+                        help="launch angles in degrees, START:STOP:STEP (inclusive) or A,B,C")
+    launch.add_argument("--angle", type=_finite, metavar="DEG",
+                        help="launch angle in degrees, in [-90, 90]")
+    launch.add_argument("--speeds", metavar="A:B:STEP",
+                        help="launch speeds in m/s, START:STOP:STEP (inclusive) or A,B,C")
+    launch.add_argument("--height", type=_finite, default=0.0, metavar="H",
+                        help="launch height above the ground, in m (>= 0; default 0)")
+    launch.add_argument("--g", type=_finite, default=examples.G, metavar="G",
+                        help=f"gravitational acceleration, in m/s^2 (> 0; default {examples.G})")
+    _add_drag(t)
+    fmt = t.add_mutually_exclusive_group()
+    fmt.add_argument("--csv", action="store_true", help="print the table as CSV")
+    fmt.add_argument("--json", action="store_true",
+                     help="print the table as JSON (a list of rows; SI units, degrees)")
     return parser
 
 
+# ---------------------------------------------------------------------------
+# the input, checked
+# ---------------------------------------------------------------------------
 def _require(condition: bool, message: str):
     if not condition:
         raise InputError(message)
 
 
-def _problem_from_args(args):
-    """The launch as a QuadraticDrag in SI units, with every option checked."""
-    _require(args.speed > 0, f"--speed must be > 0 m/s, got {args.speed:g}")
-    _require(-90 < args.angle < 90,
-             f"--angle must lie in (-90, 90) degrees, got {args.angle:g}")
-    _require(args.angle > 0,
-             f"--angle must be > 0 degrees for a launch from the ground (at an angle "
-             f"<= 0 the projectile lands at once), got {args.angle:g}")
+def _alpha(args) -> float:
+    """The drag constant [1/m] from exactly one way of giving the drag."""
     _require(args.g > 0, f"--g must be > 0 m/s^2, got {args.g:g}")
-    sphere = {"--mass": args.mass, "--diameter": args.diameter,
-              "--drag-coefficient": args.drag_coefficient}
-    given = [k for k, v in sphere.items() if v is not None]
-    if args.terminal_velocity is not None:
-        _require(not given, f"give either --terminal-velocity or --mass, --diameter and "
-                            f"--drag-coefficient, not both (got --terminal-velocity and "
-                            f"{', '.join(given)})")
-        _require(args.terminal_velocity > 0,
-                 f"--terminal-velocity must be > 0 m/s, got {args.terminal_velocity:g}")
-    else:
-        missing = [k for k, v in sphere.items() if v is None]
-        _require(not missing, "the drag is missing: give --terminal-velocity, or --mass, "
-                              "--diameter and --drag-coefficient (missing: "
-                              f"{', '.join(missing)})")
-        for name, value in sphere.items():
-            _require(value > 0, f"{name} must be > 0, got {value:g}")
-        _require(args.air_density > 0, f"--air-density must be > 0 kg/m^3, got {args.air_density:g}")
-    ux0 = args.speed * math.cos(math.radians(args.angle)) - args.wind_x
-    rounding = 64 * sys.float_info.epsilon * (args.speed + abs(args.wind_x))
-    _require(ux0 > rounding, f"the horizontal speed relative to the air, --speed*cos(--angle) "
-                             f"- --wind-x = {ux0:.3g} m/s, must be > 0 beyond rounding error "
-                             f"(the paper's condition eq:initcond_ux)")
-    problem = examples.launch(args.speed, args.angle, args.terminal_velocity, mass=args.mass,
-                              diameter=args.diameter, drag_coefficient=args.drag_coefficient,
-                              fluid_density=args.air_density, g=args.g,
-                              wind=(args.wind_x, args.wind_y))
-    vt = examples.terminal_velocity(problem.alpha, problem.g)
-    _require(args.wind_y < vt, f"--wind-y = {args.wind_y:g} m/s is an updraft at least as strong "
-                               f"as the terminal velocity {vt:.6g} m/s: the projectile never lands")
-    return problem
+    body = {"--mass": args.mass, "--drag-coefficient": args.drag_coefficient,
+            "--diameter": args.diameter, "--cross-section": args.cross_section}
+    ways = [w for w, v in (("--terminal-velocity", args.terminal_velocity),
+                           ("--drag-constant", args.drag_constant)) if v is not None]
+    given_body = [k for k, v in body.items() if v is not None]
+    if given_body:
+        ways.append(" ".join(given_body))
+    _require(len(ways) <= 1, f"the drag is given in two ways ({'; '.join(ways)}): give either "
+                             "--terminal-velocity, or --drag-constant, or --mass, "
+                             "--drag-coefficient and --diameter (or --cross-section)")
+    _require(len(ways) == 1, "the drag is missing: give --terminal-velocity, or --drag-constant, "
+                             "or --mass, --drag-coefficient and --diameter (or --cross-section)")
+    if args.air_density is not None:
+        _require(given_body, "--air-density is only used with --mass, --drag-coefficient and "
+                             "--diameter (or --cross-section)")
+    for name, value in ((k, v) for k, v in (("--terminal-velocity", args.terminal_velocity),
+                                            ("--drag-constant", args.drag_constant),
+                                            ("--air-density", args.air_density),
+                                            *body.items()) if v is not None):
+        _require(value > 0, f"{name} must be > 0, got {value:g}")
+    if given_body:
+        missing = [k for k in ("--mass", "--drag-coefficient") if body[k] is None]
+        _require(not missing, f"the drag of a body needs --mass and --drag-coefficient "
+                              f"(missing: {', '.join(missing)})")
+        _require((args.diameter is None) != (args.cross_section is None),
+                 "give either --diameter or --cross-section, not both" if args.diameter
+                 is not None else "the drag of a body needs --diameter or --cross-section")
+    rho = examples.AIR_DENSITY if args.air_density is None else args.air_density
+    try:
+        alpha = ballistics.drag_constant(
+            terminal_velocity=args.terminal_velocity, alpha=args.drag_constant,
+            mass=args.mass, diameter=args.diameter, cross_section=args.cross_section,
+            drag_coefficient=args.drag_coefficient, fluid_density=rho, g=args.g)
+        ballistics.Scales.of(alpha, args.g)
+    except ValueError as err:
+        raise InputError(f"the drag is outside the supported domain: {err}") from None
+    return alpha
 
 
-def flight_report(problem, t_max: float = MAX_FLIGHT_TIME) -> dict:
-    r"""The numbers that ``flight`` prints, for one launch from the ground
-    (a :class:`~drag_series.quadratic.QuadraticDrag` in SI units, e.g. from
-    :func:`drag_series.examples.launch`): a JSON-ready dict with
+def _check_launch(args, alpha, angle=None, speed=None):
+    """--speed, --angle and --height, checked in the paper's units up front."""
+    speed = args.speed if speed is None else speed
+    _require(np.all(speed > 0) if args.height == 0 else np.all(speed >= 0),
+             f"--speed must be > 0 m/s (>= 0 with --height > 0), got {np.min(speed):g}")
+    _require(args.height >= 0, f"--height must be >= 0 m (above the ground), got "
+                               f"{args.height:g}")
+    if angle is not None:
+        _require(np.all((angle >= -90) & (angle <= 90)),
+                 f"--angle must lie in [-90, 90] degrees, got {np.max(np.abs(angle)):g}")
+        _require(args.height > 0 or np.all(angle > 0),
+                 f"--angle must be > 0 degrees for a launch from the ground (at an angle <= 0 "
+                 f"the projectile lands at once; give --height), got {np.min(angle):g}")
+    vt = math.sqrt(args.g / alpha)
+    lo, hi = ballistics.SPEED_RATIO
+    for v in np.atleast_1d(speed):
+        _require(v == 0 or lo <= v / vt <= hi,
+                 f"--speed / terminal velocity = {v:g} / {vt:.6g} = {v / vt:.3g} is outside "
+                 f"the supported range [{lo:g}, {hi:g}]")
+    _require(args.height * alpha <= ballistics.MAX_HEIGHT_RATIO,
+             f"--height * alpha = {args.height * alpha:.3g} is beyond the supported "
+             f"{ballistics.MAX_HEIGHT_RATIO:g}")
 
-    * ``launch``: speed [m/s], angle [deg], g [m/s^2], alpha [1/m], terminal
-      velocity :math:`\sqrt{g/\alpha}` [m/s], wind [m/s];
-    * ``flight``: ``time``, ``range``, ``apex_time``, ``apex_height`` from
-      :meth:`~drag_series.problem.Problem.flight` (the series continued along the motion);
-    * ``vacuum``: the same without air (:func:`drag_series.examples.vacuum_flight`);
+
+def _launch_json(args, alpha, **extra):
+    return {**extra, "height": args.height, "g": args.g, "alpha": alpha,
+            "terminal_velocity": math.sqrt(args.g) / math.sqrt(alpha)}
+
+
+# ---------------------------------------------------------------------------
+# flight
+# ---------------------------------------------------------------------------
+def flight_report(problem, t_max: float | None = None, height: float = 0.0) -> dict:
+    r"""The numbers that ``flight`` prints, for one launch given as a
+    :class:`~drag_series.quadratic.QuadraticDrag` in SI units (e.g. from
+    :func:`drag_series.examples.launch`), from ``height`` [m]: a JSON-ready
+    dict with
+
+    * ``launch``: speed [m/s], angle [deg], height [m], g [m/s^2], alpha
+      [1/m], terminal velocity :math:`\sqrt{g/\alpha}` [m/s], wind [m/s];
+    * ``flight``: ``time``, ``range``, ``apex_time``, ``apex_height`` (above
+      the ground), ``apex_x``, ``apex_speed``, ``impact_speed``,
+      ``impact_angle`` (:func:`drag_series.ballistics.flight`, the series
+      continued along the motion);
+    * ``vacuum``: the same without air (:func:`drag_series.ballistics.vacuum_flight`);
     * ``convergence``: ``radius`` [s] of the series of :math:`\Phi` about
       :math:`t = 0` (:func:`drag_series.convergence.radius`) and
       ``one_series_covers_flight`` (radius > time of flight).
 
-    Raises ``ValueError`` if the projectile has not landed by ``t_max`` [s]
-    (e.g. in an updraft that nearly balances the terminal velocity).
+    ``t_max`` is accepted for compatibility and unused: the flight is followed
+    until it lands (:func:`drag_series.ballistics.flight` bounds the time by
+    the vertical launch's).  Raises ``ValueError`` outside the valid domain.
     """
-    from . import convergence
-    check.single_launch(problem, "flight_report")
+    if problem.batch_shape != ():
+        raise ValueError("flight_report needs one launch, got a batch of shape "
+                         f"{problem.batch_shape}")
     vx0, vy0 = (float(np.asarray(c)) for c in problem.initial_state()[2:])
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)   # no landing: NaN, reported below
-        f = problem.flight(t_max=t_max)
-    if not np.isfinite(f.time):
-        raise ValueError(f"the projectile does not land within t_max = {t_max:g} s")
-    vac = examples.vacuum_flight(problem)
-    R = float(convergence.radius(problem))
-    alpha, g = float(problem.alpha), float(problem.g)
+    speed, angle = math.hypot(vx0, vy0), math.degrees(math.atan2(vy0, vx0))
+    alpha, g, wind = float(problem.alpha), float(problem.g), tuple(problem.fluid_velocity)
+    f = ballistics.flight(speed, angle, alpha, g=g, height=height, wind=wind)
+    vac = ballistics.vacuum_flight(speed, angle, g=g, height=height)
+    R = ballistics.radius(speed, angle, alpha, g=g, wind=wind)
     return {
-        "launch": {"speed": math.hypot(vx0, vy0), "angle": math.degrees(math.atan2(vy0, vx0)),
-                   "g": g, "alpha": alpha, "terminal_velocity": math.sqrt(g / alpha),
-                   "wind": list(problem.fluid_velocity)},
-        "flight": {"time": float(f.time), "range": float(f.range),
-                   "apex_time": float(f.apex_time), "apex_height": float(f.apex_height)},
-        "vacuum": {"time": vac.time, "range": vac.range, "apex_time": vac.apex_time,
-                   "apex_height": vac.apex_height},
-        "convergence": {"radius": R, "one_series_covers_flight": bool(R > float(f.time))},
+        "launch": {"speed": speed, "angle": angle, "height": height, "g": g, "alpha": alpha,
+                   "terminal_velocity": math.sqrt(g) / math.sqrt(alpha), "wind": list(wind)},
+        "flight": f.as_dict(),
+        "vacuum": vac.as_dict(),
+        "convergence": {"radius": R, "one_series_covers_flight": bool(R > f.time)},
     }
 
 
@@ -213,9 +356,12 @@ def format_report(report: dict) -> str:
     """The text output of ``flight`` (numbers to 9 significant digits)."""
     L, F, V, C = (report[k] for k in ("launch", "flight", "vacuum", "convergence"))
     rows = [("time of flight [s]", "time"), ("range [m]", "range"),
-            ("apex time [s]", "apex_time"), ("apex height [m]", "apex_height")]
+            ("apex time [s]", "apex_time"), ("apex height [m]", "apex_height"),
+            ("apex distance [m]", "apex_x"), ("apex speed [m/s]", "apex_speed"),
+            ("impact speed [m/s]", "impact_speed"), ("impact angle [deg]", "impact_angle")]
+    where = "from the ground" if L["height"] == 0 else f"from {L['height']:.6g} m"
     lines = [
-        f"launch: speed {L['speed']:.6g} m/s at {L['angle']:.6g} deg from the ground, "
+        f"launch: speed {L['speed']:.6g} m/s at {L['angle']:.6g} deg {where}, "
         f"g = {L['g']:.6g} m/s^2, wind ({L['wind'][0]:.6g}, {L['wind'][1]:.6g}) m/s",
         f"quadratic drag: alpha = {L['alpha']:.6g} 1/m, terminal velocity "
         f"{L['terminal_velocity']:.6g} m/s",
@@ -223,12 +369,11 @@ def format_report(report: dict) -> str:
         f"{'':22s}{'with drag':>16s}{'no drag':>16s}",
     ]
     lines += [f"{label:22s}{F[key]:16.9g}{V[key]:16.9g}" for label, key in rows]
-    lines += [
-        f"drag changes the range by {100 * (F['range'] / V['range'] - 1):+.3g} % and the "
-        f"time of flight by {100 * (F['time'] / V['time'] - 1):+.3g} %",
-        "",
-        f"convergence radius of the series of Phi about t = 0: R = {C['radius']:.9g} s",
-    ]
+    if V["range"] > 0 and V["time"] > 0:
+        lines.append(f"drag changes the range by {100 * (F['range'] / V['range'] - 1):+.3g} % "
+                     f"and the time of flight by {100 * (F['time'] / V['time'] - 1):+.3g} %")
+    lines += ["", f"convergence radius of the series of Phi about t = 0: R = "
+                  f"{C['radius']:.9g} s"]
     if C["one_series_covers_flight"]:
         lines.append(f"R > time of flight ({F['time']:.6g} s): yes, the single series "
                      "about the launch converges over the whole flight.")
@@ -241,26 +386,28 @@ def format_report(report: dict) -> str:
 
 def plot_flight(problem, report: dict, path: str, points: int = 400):
     """Write a PNG (matplotlib's Agg canvas) of the trajectory
-    (:meth:`~drag_series.problem.Problem.trajectory` over the whole flight)
-    against the vacuum parabola, axes in metres, to ``path``; the point
-    ``t = R`` where the single series stops converging is marked when
-    ``R`` < time of flight."""
+    (:func:`drag_series.ballistics.trajectory` over the whole flight) against
+    the vacuum parabola, axes in metres, to ``path``; the point ``t = R``
+    where the single series stops converging is marked when ``R`` < time of
+    flight."""
     # an explicit Agg canvas, not pyplot: no global backend switch, no open figures
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
     L, F, V, C = (report[k] for k in ("launch", "flight", "vacuum", "convergence"))
-    t = np.linspace(0.0, F["time"], points)
-    x, y = problem.trajectory(t)[:2]
-    vx0, vy0 = (float(np.asarray(c)) for c in problem.initial_state()[2:])
+    launch = (L["speed"], L["angle"], L["alpha"])
+    opts = {"g": L["g"], "height": L["height"], "wind": tuple(L["wind"])}
+    x, y = ballistics.trajectory(*launch, np.linspace(0.0, F["time"], points), **opts)[:2]
+    th = math.radians(L["angle"])
     tv = np.linspace(0.0, V["time"], points)
+    vx0 = 0.0 if L["angle"] == 90 else L["speed"] * math.cos(th)
     fig = Figure(figsize=(8, 5))
     FigureCanvasAgg(fig)
     ax = fig.subplots()
     ax.plot(x, y, label=f"quadratic drag (range {F['range']:.4g} m)")
-    ax.plot(vx0 * tv, vy0 * tv - 0.5 * L["g"] * tv ** 2, "--",
-            label=f"no drag (range {V['range']:.4g} m)")
+    ax.plot(vx0 * tv, L["height"] + L["speed"] * math.sin(th) * tv - 0.5 * L["g"] * tv ** 2,
+            "--", label=f"no drag (range {V['range']:.4g} m)")
     if not C["one_series_covers_flight"]:
-        xr, yr = problem.trajectory([C["radius"]])[:2]
+        xr, yr = ballistics.trajectory(*launch, [C["radius"]], **opts)[:2]
         ax.plot(xr, yr, "o", label=f"t = R = {C['radius']:.3g} s: limit of the series about t = 0")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
@@ -274,8 +421,20 @@ def plot_flight(problem, report: dict, path: str, points: int = 400):
 
 
 def _flight(args) -> int:
-    problem = _problem_from_args(args)
-    report = flight_report(problem)
+    alpha = _alpha(args)
+    _check_launch(args, alpha, angle=np.array(args.angle))
+    vt = math.sqrt(args.g / alpha)
+    _require(args.wind_y < vt, f"--wind-y = {args.wind_y:g} m/s is an updraft at least as "
+                               f"strong as the terminal velocity {vt:.6g} m/s: the projectile "
+                               "never lands")
+    for name, w in (("--wind-x", args.wind_x), ("--wind-y", args.wind_y)):
+        _require(abs(w) / vt <= ballistics.SPEED_RATIO[1],
+                 f"{name} / terminal velocity = {abs(w) / vt:.3g} is beyond the supported "
+                 f"{ballistics.SPEED_RATIO[1]:g}")
+    from .quadratic import QuadraticDrag
+    problem = QuadraticDrag.from_launch(args.speed, args.angle, alpha=alpha, g=args.g,
+                                        fluid_velocity=(args.wind_x, args.wind_y))
+    report = flight_report(problem, height=args.height)
     if args.plot:
         try:
             plot_flight(problem, report, args.plot)
@@ -293,17 +452,107 @@ def _flight(args) -> int:
     return 0
 
 
+# ---------------------------------------------------------------------------
+# optimal-angle, aim, table
+# ---------------------------------------------------------------------------
+def _optimal_angle(args) -> int:
+    alpha = _alpha(args)
+    _check_launch(args, alpha)
+    best = ballistics.optimal_angle(args.speed, alpha, g=args.g, height=args.height)
+    vac = ballistics.vacuum_optimal_angle(args.speed, g=args.g, height=args.height)
+    out = {"launch": _launch_json(args, alpha, speed=args.speed), "angle": best.angle,
+           "range": best.range, "vacuum": {"angle": vac.angle, "range": vac.range}}
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        print(f"longest range at speed {args.speed:.6g} m/s from height {args.height:.6g} m, "
+              f"terminal velocity {out['launch']['terminal_velocity']:.6g} m/s, "
+              f"g = {args.g:.6g} m/s^2:")
+        print(f"  with drag: angle {best.angle:.9g} deg, range {best.range:.9g} m")
+        print(f"  no drag:   angle {vac.angle:.9g} deg, range {vac.range:.9g} m")
+    return 0
+
+
+def _aim(args) -> int:
+    alpha = _alpha(args)
+    _check_launch(args, alpha)
+    _require(args.target_x > 0, f"--target-x must be > 0 m, got {args.target_x:g}")
+    _require(args.target_y >= 0, f"--target-y must be >= 0 m (above the ground), got "
+                                 f"{args.target_y:g}")
+    hit = ballistics.aim(args.speed, alpha, (args.target_x, args.target_y), g=args.g,
+                         height=args.height)
+    out = {"launch": _launch_json(args, alpha, speed=args.speed),
+           "target": {"x": args.target_x, "y": args.target_y},
+           "angles": hit.angles, "times": hit.times}
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        print(f"to pass through ({args.target_x:.6g}, {args.target_y:.6g}) m at speed "
+              f"{args.speed:.6g} m/s from height {args.height:.6g} m:")
+        for name, a, t in zip(("low ", "high") if len(hit.angles) == 2 else ("", ""),
+                              hit.angles, hit.times):
+            print(f"  {name} angle {a:.9g} deg, reached after {t:.9g} s")
+    return 0
+
+
+COLUMNS = [("speed", "speed [m/s]"), ("angle", "angle [deg]"), ("time", "time [s]"),
+           ("range", "range [m]"), ("apex_time", "apex time [s]"),
+           ("apex_height", "apex height [m]"), ("apex_x", "apex x [m]"),
+           ("apex_speed", "apex speed [m/s]"), ("impact_speed", "impact speed [m/s]"),
+           ("impact_angle", "impact angle [deg]")]
+
+
+def _table(args) -> int:
+    _require((args.speed is not None and args.angles is not None and args.angle is None
+              and args.speeds is None) or
+             (args.angle is not None and args.speeds is not None and args.speed is None
+              and args.angles is None),
+             "give --speed with --angles, or --angle with --speeds")
+    alpha = _alpha(args)
+    if args.angles is not None:
+        angles, speeds = parse_range(args.angles, "--angles"), np.array(args.speed)
+    else:
+        angles, speeds = np.array(args.angle), parse_range(args.speeds, "--speeds")
+    args.speed = speeds
+    _check_launch(args, alpha, angle=angles, speed=speeds)
+    tab = ballistics.range_table(speeds, angles, alpha, g=args.g, height=args.height)
+    rows = [{k: tab[k][i] for k, _ in COLUMNS} for i in range(len(tab["range"]))]
+    if args.json:
+        out = {"launch": _launch_json(args, alpha), "rows": rows}
+        print(json.dumps(out, indent=2))
+    elif args.csv:
+        print(",".join(label for _, label in COLUMNS))
+        for r in rows:
+            print(",".join(repr(float(r[k])) for k, _ in COLUMNS))
+    else:
+        print(f"height {args.height:.6g} m, g = {args.g:.6g} m/s^2, alpha = {alpha:.6g} 1/m")
+        print("".join(f"{label:>19s}" for _, label in COLUMNS))
+        for r in rows:
+            print("".join(f"{r[k]:19.9g}" for k, _ in COLUMNS))
+    return 0
+
+
+_COMMANDS = {"flight": _flight, "optimal-angle": _optimal_angle, "aim": _aim, "table": _table}
+
+
 def main(argv=None) -> int:
     """Run the command line with ``argv`` (default ``sys.argv[1:]``); returns
-    the exit status (0 success, 2 bad input, 1 output file not writable).
-    Input errors are reported as one line ``error: ...`` on stderr."""
+    the exit status (0 success, 2 bad input, 1 output not written).  Input
+    errors, and every ``ValueError``/``TypeError`` of the package, are reported
+    as one line ``error: ...`` on stderr; a closed output pipe ends quietly."""
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        if args.command == "flight":
-            return _flight(args)
-    except ValueError as err:   # InputError and the package's own checks
+        status = _COMMANDS[args.command](args)
+        sys.stdout.flush()
+        return status
+    except (ValueError, TypeError, OverflowError) as err:
         message = " ".join(str(err).split())
         sys.stderr.write(f"error: {message}\n")
         return EXIT_INPUT
-    raise AssertionError(f"unknown command {args.command!r}")  # pragma: no cover
+    except BrokenPipeError:
+        # the reader went away (e.g. `| head -1`): no traceback, and no second
+        # error when Python flushes stdout at exit
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return EXIT_OUTPUT
