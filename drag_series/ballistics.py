@@ -19,7 +19,8 @@ Units.  Every function takes SI values (m, s, m/s, m/s^2, drag constant
 depends on the speed ratio :math:`v_0/v_t`, the angle and :math:`\alpha h`
 only.  So no input overflows on the way, and the valid domain is stated in
 those ratios: :data:`SPEED_RATIO` for :math:`v_0/v_t` (and the wind
-:math:`|V|/v_t`), :data:`MAX_HEIGHT_RATIO` for :math:`\alpha h`.  Outside it
+:math:`|V|/v_t`), :data:`MAX_HEIGHT_RATIO` for :math:`\alpha h`, and a flight
+lasts at most :data:`MAX_TIME_RATIO` time units :math:`v_t/g`.  Outside it
 (or if a scale :math:`v_t, 1/\alpha, v_t/g` is not a normal float64 number)
 the functions raise ``ValueError`` before any computation.
 
@@ -39,15 +40,17 @@ from . import _validate as check
 from . import continuation, examples
 from .quadratic import QuadraticDrag
 
-__all__ = ["SPEED_RATIO", "MAX_HEIGHT_RATIO", "Scales", "BallisticFlight", "OptimalAngle",
-           "Aim", "OutOfReach", "drag_constant", "flight", "trajectory", "radius", "vertical_flight", "vacuum_flight", "optimal_angle",
-           "vacuum_optimal_angle",
+__all__ = ["SPEED_RATIO", "MAX_HEIGHT_RATIO", "MAX_TIME_RATIO", "Scales", "BallisticFlight",
+           "OptimalAngle", "Aim", "OutOfReach", "drag_constant", "flight", "trajectory",
+           "radius", "vertical_flight", "vacuum_flight", "optimal_angle", "vacuum_optimal_angle",
            "aim", "range_table"]
 
 #: the supported launch speeds, as ratios v0/v_t to the terminal velocity (0 only from a height)
 SPEED_RATIO = (1e-6, 1e4)
 #: the highest supported launch height, as alpha*h (h in units of 1/alpha)
-MAX_HEIGHT_RATIO = 1e4
+MAX_HEIGHT_RATIO = 1e3
+#: the longest flight followed, in time units v_t/g (a longer one raises ValueError)
+MAX_TIME_RATIO = 2e4
 _TINY = sys.float_info.min
 
 
@@ -239,7 +242,7 @@ def _t_max(u_max, h, updraft):
     """A time by which every still-air launch has landed (paper's units): the
     vertical launch at the same speed stays up longest; generous in a wind."""
     rise, fall = _vertical_times(u_max, h)
-    return 4.0 * (rise + fall) / (1.0 - max(updraft, 0.0)) + 10.0
+    return min(4.0 * (rise + fall) / (1.0 - max(updraft, 0.0)) + 10.0, MAX_TIME_RATIO)
 
 
 # ---------------------------------------------------------------------------
@@ -253,6 +256,7 @@ def _flight_shim(problem, h, rtol, t_max):   # TEMPORARY: until flight(height=) 
     if h != 0:
         raise NotImplementedError("launch height needs continuation.flight(height=)")
     f = continuation.flight(problem, rtol=rtol, t_max=t_max)
+    _landed(f, t_max)
     ta, T = np.atleast_1d(f.apex_time), np.atleast_1d(f.time)
     a = [np.diagonal(c).copy() if ta.size > 1 else np.ravel(c) for c in problem.trajectory(ta)]
     b = [np.diagonal(c).copy() if T.size > 1 else np.ravel(c) for c in problem.trajectory(T)]
@@ -271,9 +275,14 @@ def _series_flight(problem, h, rtol, t_max):
             f = continuation.flight(problem, rtol=rtol, t_max=t_max, height=h)
         else:
             f = _flight_shim(problem, h, rtol, t_max)
+    return _landed(f, t_max)
+
+
+def _landed(f, t_max):
     if not np.all(np.isfinite(np.asarray(f.time, dtype=float))):
         raise ValueError("the projectile does not land within "
-                         f"{t_max:.3g} time units v_t/g (an updraft close to the terminal velocity?)")
+                         f"{t_max:.3g} time units v_t/g (an updraft close to the terminal "
+                         "velocity?)")
     return f
 
 

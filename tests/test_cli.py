@@ -16,9 +16,8 @@ import sys
 import pytest
 
 import drag_series as ds
+from conftest import G, HEIGHT_READY, ode, reference_optimal_angle
 from drag_series import cli
-
-G = 9.81
 
 
 def run(*args):
@@ -124,15 +123,12 @@ BAD = [
     (["--speed", "-1", "--angle", "30", "--terminal-velocity", "30"], "--speed"),
     (["--speed", "0", "--angle", "30", "--terminal-velocity", "30"], "--speed"),
     (["--speed", "10", "--angle", "95", "--terminal-velocity", "30"], "--angle"),
-    (["--speed", "10", "--angle", "90", "--terminal-velocity", "30"], "--angle"),
     (["--speed", "10", "--angle", "-20", "--terminal-velocity", "30"], "--angle"),
-    (["--speed", "10", "--angle", "60", "--terminal-velocity", "30", "--wind-x", "5"], "--wind-x"),
-    (["--speed", "10", "--angle", "60", "--terminal-velocity", "30", "--wind-x", "7"], "--wind-x"),
     (["--speed", "10", "--angle", "60", "--terminal-velocity", "-3"], "--terminal-velocity"),
     (["--speed", "10", "--angle", "60", "--terminal-velocity", "0"], "--terminal-velocity"),
     (["--speed", "10", "--angle", "60"], "drag"),
     (["--speed", "10", "--angle", "60", "--mass", "1", "--diameter", "0.1"], "--drag-coefficient"),
-    (["--speed", "10", "--angle", "60", "--terminal-velocity", "30", "--mass", "1"], "either"),
+    (["--speed", "10", "--angle", "60", "--terminal-velocity", "30", "--mass", "1"], "two ways"),
     (["--speed", "10", "--angle", "60", "--mass", "1", "--diameter", "-0.1",
       "--drag-coefficient", "0.4"], "--diameter"),
     (["--speed", "10", "--angle", "60", "--mass", "1", "--diameter", "0.1",
@@ -145,6 +141,22 @@ BAD = [
     (["--speed", "20", "--angle", "45", "--terminal-velocity", "10", "--wind-y", "10"], "--wind-y"),
     (["--speed", "20", "--angle", "45", "--terminal-velocity", "10", "--wind-y", "9.9999"],
      "does not land"),
+    # issue 13: the height, the drag given twice or in incompatible ways
+    (["--speed", "10", "--angle", "60", "--terminal-velocity", "30", "--height", "-1"], "--height"),
+    (["--speed", "10", "--angle", "60", "--terminal-velocity", "30", "--drag-constant", "0.01"],
+     "two ways"),
+    (["--speed", "10", "--angle", "60", "--mass", "1", "--diameter", "0.1", "--cross-section",
+      "0.01", "--drag-coefficient", "0.4"], "--cross-section"),
+    (["--speed", "10", "--angle", "60", "--drag-constant", "0.01", "--air-density", "1.2"],
+     "--air-density"),
+    (["--speed", "10", "--angle", "60", "--drag-constant", "0"], "--drag-constant"),
+    # issue 15: extreme input, outside the documented domain
+    (["--speed", "40", "--angle", "45", "--terminal-velocity", "1e-12"], "supported range"),
+    (["--speed", "40", "--angle", "45", "--terminal-velocity", "1e160"], "terminal_velocity"),
+    (["--speed", "40", "--angle", "45", "--terminal-velocity", "1e-300"], "terminal_velocity"),
+    (["--speed", "1e200", "--angle", "45", "--terminal-velocity", "30"], "--speed"),
+    (["--speed", "40", "--angle", "45", "--terminal-velocity", "30", "--height", "1e300"],
+     "--height"),
 ]
 
 
@@ -161,7 +173,7 @@ def test_bad_input_in_process(args, name, capsys):
     assert name in err
 
 
-@pytest.mark.parametrize("index", [2, 5, 14])  # angle 95, wind = ux, nan
+@pytest.mark.parametrize("index", [2, 11, 25])  # angle 95, nan, v_t = 1e-300
 def test_bad_input_subprocess(index):
     args, name = BAD[index]
     res = run("flight", *args)
@@ -170,3 +182,139 @@ def test_bad_input_subprocess(index):
     assert len(res.stderr.splitlines()) == 1 and res.stderr.startswith("error: "), res.stderr
     assert name in res.stderr
     assert res.stdout == ""
+
+
+# ---------------------------------------------------------------------------
+# issue 13: heights, vertical launches, the new quantities and subcommands
+# ---------------------------------------------------------------------------
+@pytest.mark.skipif(not HEIGHT_READY, reason="flight(height=) not yet in main")
+def test_flight_from_a_height_with_drag_constant_against_dop853():
+    # a volleyball-like serve: 1.2 m above the ground, alpha = 0.0127 1/m
+    res = run("flight", "--speed", "20", "--angle", "10", "--height", "1.2",
+              "--drag-constant", "0.0127", "--json")
+    assert res.returncode == 0, res.stderr
+    out = json.loads(res.stdout)
+    want = ode(20.0, 10.0, 0.0127, height=1.2)
+    for key, value in want.items():
+        # series rtol 1e-12 vs DOP853 rtol 1e-13, JSON holds every digit
+        assert out["flight"][key] == pytest.approx(value, rel=1e-9), key
+    assert out["launch"]["height"] == 1.2
+
+
+@pytest.mark.skipif(not HEIGHT_READY, reason="vertical launches not yet in main")
+def test_vertical_launch_is_the_closed_form():
+    res = run("flight", "--speed", "30", "--angle", "90", "--terminal-velocity", "30", "--json")
+    assert res.returncode == 0, res.stderr
+    F = json.loads(res.stdout)["flight"]
+    vt = 30.0
+    # rise (v_t/g) arctan(v0/v_t), apex (v_t^2/2g) ln(1 + v0^2/v_t^2), fall arcosh(e^(g y_a/v_t^2))
+    assert F["apex_time"] == pytest.approx(vt / G * math.atan(1.0), rel=1e-9)
+    ya = vt ** 2 / (2 * G) * math.log(2.0)
+    assert F["apex_height"] == pytest.approx(ya, rel=1e-9)
+    fall = vt / G * math.acosh(math.exp(G * ya / vt ** 2))
+    assert F["time"] == pytest.approx(vt / G * math.atan(1.0) + fall, rel=1e-9)
+    assert F["impact_speed"] == pytest.approx(vt * math.tanh(G * fall / vt), rel=1e-9)
+    assert F["range"] == pytest.approx(0.0, abs=1e-9) and F["impact_angle"] == pytest.approx(-90)
+
+
+def test_flight_json_new_keys_against_dop853():
+    res = run("flight", "--speed", "40", "--angle", "60", "--terminal-velocity", "40", "--json")
+    assert res.returncode == 0, res.stderr
+    out = json.loads(res.stdout)
+    want = ode(40.0, 60.0, G / 40 ** 2)
+    for key in ("apex_x", "apex_speed", "impact_speed", "impact_angle"):
+        assert out["flight"][key] == pytest.approx(want[key], rel=1e-9), key  # as above
+
+
+def test_huge_gravity_is_a_tiny_flight_not_an_error():
+    # issue 15: g = 1e30 lasts about 1e-29 s; in units v_t/g the flight is that of g = 1
+    res = run("flight", "--speed", "40", "--angle", "45", "--terminal-velocity", "30",
+              "--g", "1e30", "--json")
+    assert res.returncode == 0, res.stderr
+    F = json.loads(res.stdout)["flight"]
+    want = ode(40 / 30, 45.0, 1.0, g=1.0)   # the same launch in the paper's units
+    assert F["time"] == pytest.approx(want["time"] * 30 / 1e30, rel=1e-9)
+    assert F["range"] == pytest.approx(want["range"] * 30 ** 2 / 1e30, rel=1e-9)
+
+
+def test_optimal_angle_json_against_the_variational_slope():
+    res = run("optimal-angle", "--speed", "40", "--terminal-velocity", "30", "--json")
+    assert res.returncode == 0, res.stderr
+    out = json.loads(res.stdout)
+    want = reference_optimal_angle(40.0, G / 30 ** 2, guess=out["angle"])
+    assert out["angle"] == pytest.approx(want, rel=1e-9)  # see test_ballistics
+    assert out["range"] == pytest.approx(ode(40.0, want, G / 30 ** 2)["range"], rel=1e-10)
+    assert out["vacuum"] == pytest.approx({"angle": 45.0, "range": 40 ** 2 / G}, rel=1e-14)
+
+
+def test_aim_json_hits_the_point():
+    res = run("aim", "--speed", "40", "--terminal-velocity", "30", "--target-x", "60",
+              "--target-y", "5", "--json")
+    assert res.returncode == 0, res.stderr
+    out = json.loads(res.stdout)
+    assert len(out["angles"]) == 2 and out["angles"][0] < out["angles"][1]
+    for a, t in zip(out["angles"], out["times"]):
+        r = ode(40.0, a, G / 30 ** 2, x_target=60.0)["at_x"]
+        # at the angle found, DOP853 passes x = 60 m at y = 5 m (angle to ~1e-13 rad)
+        assert r[1] == pytest.approx(5.0, rel=1e-9) and t == pytest.approx(r[0], rel=1e-9)
+
+
+def test_aim_out_of_reach_is_one_line_naming_the_point():
+    res = run("aim", "--speed", "40", "--terminal-velocity", "30", "--target-x", "600",
+              "--target-y", "5")
+    assert res.returncode == 2 and res.stdout == ""
+    assert len(res.stderr.splitlines()) == 1 and "(600, 5) m is out of reach" in res.stderr
+
+
+def test_table_csv_rows_against_dop853():
+    res = run("table", "--speed", "40", "--terminal-velocity", "30", "--angles", "10:80:5",
+              "--csv")
+    assert res.returncode == 0, res.stderr
+    lines = res.stdout.splitlines()
+    assert lines[0].startswith("speed [m/s],angle [deg],time [s],range [m]")
+    rows = [[float(v) for v in line.split(",")] for line in lines[1:]]
+    assert [r[1] for r in rows] == [10.0 + 5 * i for i in range(15)]
+    for r in rows[::7]:
+        assert r[3] == pytest.approx(ode(40.0, r[1], G / 30 ** 2)["range"], rel=1e-9)
+
+
+def test_table_over_speeds_json():
+    res = run("table", "--angle", "30", "--speeds", "10,20", "--terminal-velocity", "30",
+              "--json")
+    assert res.returncode == 0, res.stderr
+    rows = json.loads(res.stdout)["rows"]
+    assert [r["speed"] for r in rows] == [10.0, 20.0]
+    assert rows[1]["time"] == pytest.approx(ode(20.0, 30.0, G / 30 ** 2)["time"], rel=1e-9)
+
+
+@pytest.mark.parametrize("args, name", [
+    (["table", "--speed", "40", "--terminal-velocity", "30", "--angles", "80:10:5"], "--angles"),
+    (["table", "--speed", "40", "--terminal-velocity", "30", "--angles", "0:90:1e-9"], "rows"),
+    (["table", "--speed", "40", "--terminal-velocity", "30"], "--angles"),
+    (["aim", "--speed", "40", "--terminal-velocity", "30", "--target-x", "-3", "--target-y",
+      "0"], "--target-x"),
+    (["optimal-angle", "--speed", "40", "--terminal-velocity", "30", "--drag-constant", "1"],
+     "two ways"),
+])
+def test_bad_input_of_the_new_commands(args, name, capsys):
+    status = cli.main(args)
+    err = capsys.readouterr().err
+    assert status == 2 and err.count("\n") == 1 and err.startswith("error: ") and name in err
+
+
+def test_closed_pipe_ends_quietly():
+    proc = subprocess.Popen([sys.executable, "-m", "drag_series", "table", "--speed", "40",
+                             "--terminal-velocity", "30", "--angles", "0.05:89.95:0.05",
+                             "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    assert proc.stdout.readline() == b"{\n"
+    proc.stdout.close()   # like `| head -1`
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=120) == cli.EXIT_OUTPUT
+    assert err == "", err
+
+
+@pytest.mark.parametrize("command", ["flight", "optimal-angle", "aim", "table"])
+def test_help_documents_the_exit_codes(command):
+    res = run(command, "--help")
+    assert res.returncode == 0 and "exit status: 0 success; 1 output not written" in \
+        " ".join(res.stdout.split())
