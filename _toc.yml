@@ -24,6 +24,7 @@ parts:
   - caption: Using the results
     chapters:
       - file: book/physical_examples
+      - file: book/ballistics
   - caption: Checking the paper
     chapters:
       - file: book/reproduction

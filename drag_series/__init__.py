@@ -16,7 +16,7 @@ __version__ = "0.1.0"
 
 _SUBMODULES = ("taylor", "reference", "problem", "quadratic", "limits", "reduction",
                "parker", "hodograph", "invariants", "general_drag", "shear",
-               "convergence", "continuation", "cli", "scorecard", "examples")
+               "convergence", "continuation", "cli", "scorecard", "examples", "ballistics")
 _CLASSES = {"PowerLinearDrag": "general_drag", "ShearFlow": "shear"}
 
 __all__ = ["QuadraticDrag", "PowerLinearDrag", "ShearFlow", *_SUBMODULES]
