@@ -235,7 +235,34 @@ def _launches(speed, angle, scales, h, wind=(0.0, 0.0)):
     u, angle = np.broadcast_arrays(u, angle)
     if u.ndim > 1:
         raise ValueError(f"speed and angle must broadcast to at most one dimension, got {u.shape}")
-    return QuadraticDrag.from_launch(u, angle, alpha=1.0, g=1.0, fluid_velocity=tuple(V)), u.shape
+    return _problem(u, angle, tuple(V)), u.shape
+
+
+#: launches with 0 < |ux0| below this many v_t are refused (see :func:`_problem`)
+NEAR_VERTICAL = 1e-4
+
+
+def _problem(u, angle_deg, V=(0.0, 0.0)):
+    """The QuadraticDrag (paper's units) of speed ratios ``u`` at ``angle_deg``
+    in the wind ``V`` (in v_t): exactly vertical at +-90 degrees (``cos`` is
+    not 0 in floating point).  Refuses a launch within ``NEAR_VERTICAL`` of
+    the vertical relative to the air: there the continued series of
+    ``continuation.flight`` lose accuracy (measured against DOP853: 1e-8 to
+    1e-4 relative errors when ``0 < |ux0| <~ 2e-6 v_t``), so such a launch
+    would be a silent wrong answer."""
+    u, angle = np.broadcast_arrays(np.asarray(u, dtype=float), np.asarray(angle_deg, dtype=float))
+    rad = np.deg2rad(angle)
+    vertical = np.abs(angle) == 90
+    ux0 = np.where(vertical, 0.0, u * np.cos(rad)) - V[0]
+    uy0 = np.where(vertical, np.sign(angle) * u, u * np.sin(rad)) - V[1]
+    near = (ux0 != 0) & (np.abs(ux0) < NEAR_VERTICAL)
+    if np.any(near):
+        bad = float(np.ravel(ux0)[np.ravel(near)][0])
+        raise ValueError(f"the horizontal speed relative to the air is {bad:.2g} v_t, within "
+                         f"{NEAR_VERTICAL:g} v_t of a vertical launch, where the continued "
+                         "series are not accurate to 1e-9; launch at exactly 90 (or -90) "
+                         "degrees, or further from the vertical")
+    return QuadraticDrag(ux0, uy0, alpha=1.0, g=1.0, fluid_velocity=tuple(V))
 
 
 def _t_max(u_max, h, updraft):
@@ -424,7 +451,7 @@ _STENCIL = np.array([-2.0, -1.0, 0.0, 1.0, 2.0])
 def _ranges(u, theta, h, rtol):
     """Ranges (paper's units) of the launches at speed ratio ``u`` and angles
     ``theta`` [rad]: one batch."""
-    p = QuadraticDrag.from_launch(u, np.degrees(theta), alpha=1.0, g=1.0)
+    p = _problem(u, np.degrees(theta))
     return np.asarray(_series_flight(p, h, rtol, _t_max(u, h, 0.0)).range, dtype=float)
 
 
@@ -509,13 +536,13 @@ def _miss(u, h, X, Y, theta, rtol):
     (the landing time where ``R < X``: at a root that is ``R = X``, ``Y = 0``)
     and whether ``R >= X``."""
     theta = np.atleast_1d(theta)
-    p = QuadraticDrag.from_launch(u, np.degrees(theta), alpha=1.0, g=1.0)
+    p = _problem(u, np.degrees(theta))
     f = _series_flight(p, h, rtol, _t_max(u, h, 0.0))
     R, T = np.atleast_1d(f.range), np.atleast_1d(f.time)
     out, times = R - X - Y, T.copy()
     reach = R >= X
     if reach.any():
-        q = QuadraticDrag.from_launch(u, np.degrees(theta[reach]), alpha=1.0, g=1.0)
+        q = _problem(u, np.degrees(theta[reach]))
         t, y = _at_x(q, X, T[reach])
         out[reach], times[reach] = y + h - Y, t
     return out, times, reach

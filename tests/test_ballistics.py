@@ -138,8 +138,8 @@ def test_optimal_angle_weak_drag_tends_to_the_vacuum_formula():
     # is first order in (v0/v_t)^2 = 1e-8 (about 6 degrees times that at h = 0)
     v0, h = 10.0, 5.0
     got = b.optimal_angle(v0, alpha=G / (1e5 ** 2), height=h)
-    assert got.angle == pytest.approx(math.degrees(math.atan(v0 / math.hypot(v0, math.sqrt(2 * G * h)))),
-                                      abs=1e-6)
+    vacuum = math.degrees(math.atan(v0 / math.hypot(v0, math.sqrt(2 * G * h))))
+    assert got.angle == pytest.approx(vacuum, abs=1e-6)
 
 
 # ---------------------------------------------------------------------------
@@ -227,3 +227,18 @@ def test_drag_constant_refuses(kwargs, match):
 def test_bad_input_raises_before_computing(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+@pytest.mark.parametrize("speed, angle", [(30.0, 89.9999), (0.3, 89.999), (30.0, -89.9999)])
+def test_near_vertical_launch_is_refused_not_wrong(speed, angle):
+    # measured: there continuation.flight is off by 1e-8..1e-4 against DOP853
+    with pytest.raises(ValueError, match="within 0.0001 v_t of a vertical launch"):
+        b.flight(speed, angle, alpha=G / 30.0 ** 2, height=1.0)
+
+
+@pytest.mark.parametrize("speed, angle", [(30.0, 89.99), (0.3, 89.0), (3000.0, 89.999)])
+def test_close_to_vertical_is_still_accurate(speed, angle):
+    got = b.flight(speed, angle, alpha=G / 30.0 ** 2)
+    want = ode(speed, angle, G / 30.0 ** 2)
+    for key in ("time", "apex_height", "impact_speed"):
+        assert getattr(got, key) == pytest.approx(want[key], rel=1e-9), key
