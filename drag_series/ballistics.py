@@ -152,10 +152,13 @@ def drag_constant(*, terminal_velocity=None, alpha=None, k=None, mass=None, diam
     body_given = [name for name, v in body.items() if v is not None]
     if body_given:
         given.append(" and ".join(body_given))
-    if len(given) != 1:
-        raise ValueError("give the drag in exactly one way: terminal_velocity, alpha, k, or "
-                         "mass and drag_coefficient with diameter or cross_section "
-                         f"(got {', '.join(given) if given else 'none'})")
+    ways_text = ("exactly one way: terminal_velocity, alpha, k, or mass and drag_coefficient "
+                 "with diameter or cross_section")
+    if not given:
+        raise ValueError(f"the drag is missing: give it in {ways_text}")
+    if len(given) > 1:
+        raise ValueError(f"the drag is given in {len(given)} ways ({'; '.join(given)}), not "
+                         f"both: give it in {ways_text}")
     if terminal_velocity is not None:
         vt = check.positive("terminal_velocity", terminal_velocity, scalar=True)
         alpha = g / vt / vt

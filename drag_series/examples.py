@@ -112,43 +112,38 @@ def drag_coefficient_for_terminal_velocity(terminal_velocity, mass, diameter,
     return alpha / sphere_alpha(mass, diameter, 1.0, fluid_density)
 
 
-def launch(speed, angle_deg, terminal_velocity=None, *, mass=None, diameter=None,
-           drag_coefficient=None, fluid_density=AIR_DENSITY, g=G, wind=(0.0, 0.0)):
+def launch(speed, angle_deg, terminal_velocity=None, *, drag_constant=None, mass=None,
+           diameter=None, cross_section=None, drag_coefficient=None,
+           fluid_density=AIR_DENSITY, g=G, wind=(0.0, 0.0)):
     r"""A quadratic-drag launch in SI units, as a
     :class:`~drag_series.quadratic.QuadraticDrag` with :math:`\alpha` in 1/m and
     :math:`g` in m/s^2.
 
-    ``speed`` [m/s] and ``angle_deg`` [degrees above the horizontal] give the
-    absolute launch velocity :math:`\mathbf v_0`; ``wind = (V_x, V_y)`` [m/s] is
-    the uniform fluid velocity, so :math:`\mathbf u_0 = \mathbf v_0 - \mathbf V`
-    (``eq:defRelVel``) and ``u_{x,0} > 0`` is required (``eq:initcond_ux``).
-    The drag is given EITHER by ``terminal_velocity`` [m/s]
-    (:math:`\alpha = g/v_t^2`) OR by ``mass``, ``diameter`` and
-    ``drag_coefficient`` (and ``fluid_density``) of a sphere
-    (:func:`sphere_alpha`).
+    ``speed`` [m/s] and ``angle_deg`` [degrees above the horizontal, in
+    :math:`[-90, 90]`] give the absolute launch velocity :math:`\mathbf v_0`;
+    ``wind = (V_x, V_y)`` [m/s] is the uniform fluid velocity, so
+    :math:`\mathbf u_0 = \mathbf v_0 - \mathbf V` (``eq:defRelVel``);
+    :class:`~drag_series.quadratic.QuadraticDrag` decides which
+    :math:`u_{x,0}` it accepts (the paper: ``u_{x,0} > 0``, ``eq:initcond_ux``).
+    The drag is given in exactly ONE way (:func:`drag_series.ballistics.drag_constant`):
+    ``terminal_velocity`` [m/s] (:math:`\alpha = g/v_t^2`), ``drag_constant``
+    :math:`\alpha` [1/m], or ``mass``, ``drag_coefficient`` and ``diameter`` of
+    a sphere (:func:`sphere_alpha`) or ``cross_section`` [m^2] (and
+    ``fluid_density``).  For launches from a height, and the flight's
+    quantities, see :mod:`drag_series.ballistics`.
     """
+    from .ballistics import drag_constant as _alpha
     speed = check.positive("speed", speed, scalar=True)
     angle = check.real_scalar("angle_deg", angle_deg)
-    if not -90 < angle < 90:
-        raise ValueError(f"angle_deg must lie in (-90, 90) degrees, got {angle_deg!r}")
+    if not -90 <= angle <= 90:
+        raise ValueError(f"angle_deg must lie in [-90, 90] degrees, got {angle_deg!r}")
     g = check.positive("g", g, scalar=True)
-    sphere = {"mass": mass, "diameter": diameter, "drag_coefficient": drag_coefficient}
-    given = [k for k, v in sphere.items() if v is not None]
-    if terminal_velocity is not None and given:
-        raise ValueError(f"give either terminal_velocity or mass, diameter and "
-                         f"drag_coefficient, not both (got terminal_velocity and {', '.join(given)})")
-    if terminal_velocity is not None:
-        alpha = alpha_from_terminal_velocity(terminal_velocity, g)
-    elif len(given) == 3:
-        alpha = sphere_alpha(mass, diameter, drag_coefficient, fluid_density)
-    else:
-        missing = [k for k in sphere if sphere[k] is None]
-        raise ValueError(f"the drag needs terminal_velocity, or mass, diameter and "
-                         f"drag_coefficient (missing: {', '.join(missing)})")
+    alpha = _alpha(terminal_velocity=terminal_velocity, alpha=drag_constant, mass=mass,
+                   diameter=diameter, cross_section=cross_section,
+                   drag_coefficient=drag_coefficient, fluid_density=fluid_density, g=g)
     if np.shape(wind) != (2,):
         raise ValueError(f"wind must be a pair (Vx, Vy) in m/s, got {wind!r}")
     wind = (check.real_scalar("wind[0]", wind[0]), check.real_scalar("wind[1]", wind[1]))
-    # from_launch checks ux0 = speed*cos(angle) - wind[0] > 0 (eq:initcond_ux)
     return QuadraticDrag.from_launch(speed, angle, alpha=alpha, g=g, fluid_velocity=wind)
 
 

@@ -36,7 +36,8 @@ def test_terminal_velocity_is_the_fixed_point_of_the_equations():
 
 @pytest.mark.parametrize("kwargs, match", [
     (dict(speed=0.0, angle_deg=30, terminal_velocity=30), "speed"),
-    (dict(speed=10.0, angle_deg=90, terminal_velocity=30), "angle_deg"),
+    (dict(speed=10.0, angle_deg=95, terminal_velocity=30), "angle_deg"),
+    (dict(speed=10.0, angle_deg=30, drag_constant=0.01, terminal_velocity=30), "not both"),
     (dict(speed=10.0, angle_deg=30, terminal_velocity=-1), "terminal_velocity"),
     (dict(speed=10.0, angle_deg=30), "missing"),
     (dict(speed=10.0, angle_deg=30, mass=1.0, diameter=0.1), "drag_coefficient"),
@@ -56,6 +57,11 @@ def test_launch_builds_the_si_problem():
     assert float(p.ux0) == pytest.approx(40 * math.cos(math.radians(60)) - 2.0, rel=1e-14)
     assert float(p.uy0) == pytest.approx(40 * math.sin(math.radians(60)) + 1.0, rel=1e-14)
     assert p.fluid_velocity == (2.0, -1.0)
+    q = ex.launch(40.0, 60.0, drag_constant=G / 1600, wind=(2.0, -1.0))
+    assert float(q.alpha) == G / 1600
+    A = math.pi * 0.074 ** 2 / 4
+    r = ex.launch(40.0, 60.0, mass=0.145, cross_section=A, drag_coefficient=0.35)
+    assert float(r.alpha) == pytest.approx(ex.sphere_alpha(0.145, 0.074, 0.35), rel=1e-15)
 
 
 def test_vacuum_flight_against_dop853_without_drag():
