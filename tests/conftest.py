@@ -1,6 +1,5 @@
 """Shared checks of the unit tests."""
 
-import inspect
 import math
 
 import numpy as np
@@ -10,8 +9,20 @@ from scipy.optimize import brentq
 
 import drag_series as ds
 
-#: whether continuation.flight takes the launch height (the integrator's contract)
-HEIGHT_READY = "height" in inspect.signature(ds.continuation.flight).parameters
+
+
+def _accepts_vertical():
+    try:
+        ds.QuadraticDrag(0.0, 1.0)
+    except ValueError:
+        return False
+    return True
+
+
+#: whether QuadraticDrag takes ux0 = 0 (vertical launches: the integrator's contract)
+VERTICAL_READY = _accepts_vertical()
+needs_vertical = pytest.mark.skipif(not VERTICAL_READY,
+                                    reason="QuadraticDrag(ux0=0) not yet in main")
 #: standard gravity of the SI tests [m/s^2]
 G = 9.81
 

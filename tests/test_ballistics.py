@@ -10,11 +10,10 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from conftest import HEIGHT_READY, ode, reference_optimal_angle
+from conftest import needs_vertical, ode, reference_optimal_angle
 from drag_series import ballistics as b
 
 G = 9.81
-needs_height = pytest.mark.skipif(not HEIGHT_READY, reason="flight(height=) not yet in main")
 
 
 KEYS = ("time", "range", "apex_time", "apex_height", "apex_x", "apex_speed", "impact_speed",
@@ -34,9 +33,9 @@ def test_flight_from_the_ground_against_dop853(speed, angle, vt):
         assert getattr(got, key) == pytest.approx(want[key], rel=1e-9), key
 
 
-@needs_height
 @pytest.mark.parametrize("speed, angle, h", [(14.0, 38.0, 2.1), (20.0, -30.0, 50.0),
-                                              (0.0, 0.0, 100.0), (3.0, 0.0, 1.5)])
+                                              pytest.param(0.0, 0.0, 100.0, marks=needs_vertical),
+                                              (3.0, 0.0, 1.5)])
 def test_flight_from_a_height_against_dop853(speed, angle, h):
     vt = 25.0
     got = b.flight(speed, angle, alpha=G / vt ** 2, height=h)
@@ -48,7 +47,6 @@ def test_flight_from_a_height_against_dop853(speed, angle, h):
         assert getattr(got, key) == pytest.approx(want[key], rel=1e-9, abs=1e-12), key
 
 
-@needs_height
 def test_flight_in_a_wind_against_dop853():
     args = (30.0, 50.0, G / 20.0 ** 2)
     got = b.flight(*args, height=3.0, wind=(-4.0, 1.0))
@@ -100,7 +98,7 @@ def test_vertical_closed_form_against_itself_and_dop853(v0, vt, h):
         assert got.impact_speed == pytest.approx(ref["impact_speed"], rel=1e-10)
 
 
-@needs_height
+@needs_vertical
 @pytest.mark.parametrize("v0, vt, h", [(30.0, 30.0, 0.0), (100.0, 7.0, 0.0), (12.0, 20.0, 30.0)])
 def test_series_vertical_launch_is_the_closed_form(v0, vt, h):
     got = b.flight(v0, 90.0, alpha=G / vt ** 2, height=h)
@@ -124,7 +122,6 @@ def test_optimal_angle_is_the_root_of_the_variational_slope(ratio):
     assert got.range == pytest.approx(ode(ratio * vt, want, G / vt ** 2)["range"], rel=1e-10)
 
 
-@needs_height
 def test_optimal_angle_from_a_height():
     vt, h = 30.0, 12.0
     got = b.optimal_angle(25.0, alpha=G / vt ** 2, height=h)
@@ -132,7 +129,6 @@ def test_optimal_angle_from_a_height():
     assert got.angle == pytest.approx(want, rel=1e-9)
 
 
-@needs_height
 def test_optimal_angle_weak_drag_tends_to_the_vacuum_formula():
     # vacuum from a height: tan(theta) = v0 / sqrt(v0^2 + 2 g h); the drag's shift
     # is first order in (v0/v_t)^2 = 1e-8 (about 6 degrees times that at h = 0)
@@ -161,7 +157,6 @@ def test_aim_angles_hit_the_target_by_dop853(target):
         assert t == pytest.approx(passage(want)[0], rel=1e-9)
 
 
-@needs_height
 def test_aim_down_from_a_height():
     alpha = G / 30.0 ** 2
     got = b.aim(20.0, alpha, (25.0, 0.0), height=40.0)
@@ -229,14 +224,16 @@ def test_bad_input_raises_before_computing(call, match):
         call()
 
 
-@pytest.mark.parametrize("speed, angle", [(30.0, 89.9999), (0.3, 89.999), (30.0, -89.9999)])
+@pytest.mark.parametrize("speed, angle", [(30.0, 89.9999), (3.0, 89.999), (30.0, -89.9999),
+                                          (0.03, 89.95), (300.0, 89.9999)])
 def test_near_vertical_launch_is_refused_not_wrong(speed, angle):
-    # measured: there continuation.flight is off by 1e-8..1e-4 against DOP853
-    with pytest.raises(ValueError, match="within 0.0001 v_t of a vertical launch"):
+    # measured: there continuation.flight is off by 1e-9..1e-4 against DOP853
+    with pytest.raises(ValueError, match="too close to the vertical"):
         b.flight(speed, angle, alpha=G / 30.0 ** 2, height=1.0)
 
 
-@pytest.mark.parametrize("speed, angle", [(30.0, 89.99), (0.3, 89.0), (3000.0, 89.999)])
+@pytest.mark.parametrize("speed, angle", [(30.0, 89.99), (3.0, 89.99), (0.03, 89.0),
+                                          (3000.0, 89.999), (0.003, 60.0)])
 def test_close_to_vertical_is_still_accurate(speed, angle):
     got = b.flight(speed, angle, alpha=G / 30.0 ** 2)
     want = ode(speed, angle, G / 30.0 ** 2)

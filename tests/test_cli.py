@@ -16,7 +16,7 @@ import sys
 import pytest
 
 import drag_series as ds
-from conftest import G, HEIGHT_READY, ode, reference_optimal_angle
+from conftest import G, needs_vertical, ode, reference_optimal_angle
 from drag_series import cli
 
 
@@ -187,7 +187,6 @@ def test_bad_input_subprocess(index):
 # ---------------------------------------------------------------------------
 # issue 13: heights, vertical launches, the new quantities and subcommands
 # ---------------------------------------------------------------------------
-@pytest.mark.skipif(not HEIGHT_READY, reason="flight(height=) not yet in main")
 def test_flight_from_a_height_with_drag_constant_against_dop853():
     # a volleyball-like serve: 1.2 m above the ground, alpha = 0.0127 1/m
     res = run("flight", "--speed", "20", "--angle", "10", "--height", "1.2",
@@ -201,7 +200,7 @@ def test_flight_from_a_height_with_drag_constant_against_dop853():
     assert out["launch"]["height"] == 1.2
 
 
-@pytest.mark.skipif(not HEIGHT_READY, reason="vertical launches not yet in main")
+@needs_vertical
 def test_vertical_launch_is_the_closed_form():
     res = run("flight", "--speed", "30", "--angle", "90", "--terminal-velocity", "30", "--json")
     assert res.returncode == 0, res.stderr
