@@ -42,7 +42,7 @@ from .quadratic import QuadraticDrag
 
 __all__ = ["SPEED_RATIO", "MAX_HEIGHT_RATIO", "MAX_TIME_RATIO", "Scales", "BallisticFlight",
            "OptimalAngle", "Aim", "OutOfReach", "drag_constant", "flight", "trajectory",
-           "radius", "near_vertical_limit", "vertical_flight", "vacuum_flight", "optimal_angle", "vacuum_optimal_angle",
+           "radius", "vertical_flight", "vacuum_flight", "optimal_angle", "vacuum_optimal_angle",
            "aim", "range_table"]
 
 #: the supported launch speeds, as ratios v0/v_t to the terminal velocity (0 only from a height)
@@ -241,41 +241,15 @@ def _launches(speed, angle, scales, h, wind=(0.0, 0.0)):
     return _problem(u, angle, tuple(V)), u.shape
 
 
-def near_vertical_limit(u0):
-    r"""The smallest horizontal relative speed :math:`|u_{x,0}| > 0` (units
-    :math:`v_t`) at which a launch of relative speed ``u0`` is accepted:
-    :math:`\min(3\cdot10^{-3}u_0, \max(3\cdot10^{-6}, 10^{-5}u_0))`.  Closer to
-    the vertical (but not on it) ``continuation.flight`` loses accuracy:
-    measured against DOP853 on the original equations, relative errors of
-    1e-9 to 1e-4 appear below about :math:`3\cdot10^{-6}/u_0` in
-    :math:`u_{x,0}/u_0` for :math:`10^{-3} \le u_0 \le 1`, below
-    :math:`10^{-5}` for :math:`u_0 \ge 1`; the limit has a margin of about 3
-    over those measurements.  Exactly vertical launches (:math:`u_{x,0} = 0`)
-    are a separate case of the integrator."""
-    u0 = np.asarray(u0, dtype=float)
-    return np.minimum(3e-3 * u0, np.maximum(3e-6, 1e-5 * u0))
-
-
 def _problem(u, angle_deg, V=(0.0, 0.0)):
     """The QuadraticDrag (paper's units) of speed ratios ``u`` at ``angle_deg``
     in the wind ``V`` (in v_t): exactly vertical at +-90 degrees (``cos`` is
-    not 0 in floating point).  Refuses a launch closer to the vertical than
-    :func:`near_vertical_limit` (relative to the air), where the flight would
-    be a silent wrong answer."""
+    not 0 in floating point)."""
     u, angle = np.broadcast_arrays(np.asarray(u, dtype=float), np.asarray(angle_deg, dtype=float))
     rad = np.deg2rad(angle)
     vertical = np.abs(angle) == 90
     ux0 = np.where(vertical, 0.0, u * np.cos(rad)) - V[0]
     uy0 = np.where(vertical, np.sign(angle) * u, u * np.sin(rad)) - V[1]
-    near = (ux0 != 0) & (np.abs(ux0) < near_vertical_limit(np.hypot(ux0, uy0)))
-    if np.any(near):
-        i = np.nonzero(np.ravel(near))[0][0]
-        bad, u0 = float(np.ravel(ux0)[i]), float(np.ravel(np.hypot(ux0, uy0))[i])
-        raise ValueError(f"the launch is too close to the vertical: horizontal speed relative "
-                         f"to the air {bad:.2g} v_t, below the accepted "
-                         f"{float(near_vertical_limit(u0)):.2g} v_t at speed {u0:.3g} v_t, "
-                         "where the continued series are not accurate to 1e-9; launch at "
-                         "exactly 90 (or -90) degrees, or further from the vertical")
     return QuadraticDrag(ux0, uy0, alpha=1.0, g=1.0, fluid_velocity=tuple(V))
 
 
@@ -289,61 +263,12 @@ def _t_max(u_max, h, updraft):
 # ---------------------------------------------------------------------------
 # the flight
 # ---------------------------------------------------------------------------
-_HAS_HEIGHT = "height" in __import__("inspect").signature(continuation.flight).parameters
-
-
-def _lanes(problem, t):
-    """State at per-lane times ``t`` (shape (M,)) of the batch ``problem``."""
-    t = np.atleast_1d(t)
-    return [np.diagonal(c).copy() if t.size > 1 else np.ravel(c) for c in problem.trajectory(t)]
-
-
-def _flight_shim(problem, h, rtol, t_max):   # TEMPORARY: until flight(height=) lands in main
-    """The contract's flight from the height ``h`` on the current flight(): the
-    crossing of y = 0 from the origin, then y = -h by bisection on the
-    continued trajectory (batched; 64 halvings of a bracket found by doubling)."""
-    from types import SimpleNamespace
-    f = continuation.flight(problem, rtol=rtol, t_max=t_max)
-    _landed(f, t_max)
-    T = np.atleast_1d(np.asarray(f.time, dtype=float)).copy()
-    if h > 0:
-        lo, step = T.copy(), np.full(T.shape, max(h, 1e-3))
-        hi = lo + step
-        for _ in range(200):
-            below = _lanes(problem, hi)[1] < -h
-            if below.all():
-                break
-            lo, step = np.where(below, lo, hi), np.where(below, step, 2 * step)
-            hi = np.where(below, hi, hi + step)
-            if np.any(hi > t_max):
-                raise ValueError(f"the projectile does not land within {t_max:.3g} time units")
-        for _ in range(64):
-            mid = 0.5 * (lo + hi)
-            below = _lanes(problem, mid)[1] < -h
-            lo, hi = np.where(below, lo, mid), np.where(below, mid, hi)
-        T = 0.5 * (lo + hi)
-    a, b = _lanes(problem, np.atleast_1d(f.apex_time)), _lanes(problem, T)
-    shape = np.shape(f.time)
-    return SimpleNamespace(time=T.reshape(shape), range=b[0].reshape(shape),
-                           apex_time=f.apex_time, apex_height=np.asarray(f.apex_height) + h,
-                           apex_x=a[0], apex_speed=np.hypot(a[2], a[3]),
-                           impact_speed=np.hypot(b[2], b[3]),
-                           impact_angle=np.degrees(np.arctan2(b[3], b[2])))
-
-
 def _series_flight(problem, h, rtol, t_max):
     """continuation.flight from the height ``h`` (paper's units), NaN-free."""
     import warnings
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
-        if _HAS_HEIGHT:
-            f = continuation.flight(problem, rtol=rtol, t_max=t_max, height=h)
-        else:
-            f = _flight_shim(problem, h, rtol, t_max)
-    return _landed(f, t_max)
-
-
-def _landed(f, t_max):
+        f = continuation.flight(problem, rtol=rtol, t_max=t_max, height=h)
     if not np.all(np.isfinite(np.asarray(f.time, dtype=float))):
         raise ValueError("the projectile does not land within "
                          f"{t_max:.3g} time units v_t/g (an updraft close to the terminal "

@@ -9,23 +9,8 @@ from scipy.optimize import brentq
 
 import drag_series as ds
 
-
-
-def _accepts_vertical():
-    try:
-        ds.QuadraticDrag(0.0, 1.0)
-    except ValueError:
-        return False
-    return True
-
-
-#: whether QuadraticDrag takes ux0 = 0 (vertical launches: the integrator's contract)
-VERTICAL_READY = _accepts_vertical()
-needs_vertical = pytest.mark.skipif(not VERTICAL_READY,
-                                    reason="QuadraticDrag(ux0=0) not yet in main")
 #: standard gravity of the SI tests [m/s^2]
 G = 9.81
-
 
 
 def _partial_sum_vs_dop853(problem, order, t, atol, method="DOP853"):

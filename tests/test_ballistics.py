@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from conftest import needs_vertical, ode, reference_optimal_angle
+from conftest import ode, reference_optimal_angle
 from drag_series import ballistics as b
 
 G = 9.81
@@ -34,7 +34,7 @@ def test_flight_from_the_ground_against_dop853(speed, angle, vt):
 
 
 @pytest.mark.parametrize("speed, angle, h", [(14.0, 38.0, 2.1), (20.0, -30.0, 50.0),
-                                              pytest.param(0.0, 0.0, 100.0, marks=needs_vertical),
+                                              (0.0, 0.0, 100.0),
                                               (3.0, 0.0, 1.5)])
 def test_flight_from_a_height_against_dop853(speed, angle, h):
     vt = 25.0
@@ -98,7 +98,6 @@ def test_vertical_closed_form_against_itself_and_dop853(v0, vt, h):
         assert got.impact_speed == pytest.approx(ref["impact_speed"], rel=1e-10)
 
 
-@needs_vertical
 @pytest.mark.parametrize("v0, vt, h", [(30.0, 30.0, 0.0), (100.0, 7.0, 0.0), (12.0, 20.0, 30.0)])
 def test_series_vertical_launch_is_the_closed_form(v0, vt, h):
     got = b.flight(v0, 90.0, alpha=G / vt ** 2, height=h)
@@ -224,18 +223,15 @@ def test_bad_input_raises_before_computing(call, match):
         call()
 
 
-@pytest.mark.parametrize("speed, angle", [(30.0, 89.9999), (3.0, 89.999), (30.0, -89.9999),
-                                          (0.03, 89.95), (300.0, 89.9999)])
-def test_near_vertical_launch_is_refused_not_wrong(speed, angle):
-    # measured: there continuation.flight is off by 1e-9..1e-4 against DOP853
-    with pytest.raises(ValueError, match="too close to the vertical"):
-        b.flight(speed, angle, alpha=G / 30.0 ** 2, height=1.0)
-
-
 @pytest.mark.parametrize("speed, angle", [(30.0, 89.99), (3.0, 89.99), (0.03, 89.0),
-                                          (3000.0, 89.999), (0.003, 60.0)])
+                                          (3000.0, 89.999), (0.003, 60.0), (30.0, 89.9999),
+                                          (3.0, 89.999), (0.03, 89.95), (300.0, 89.9999)])
 def test_close_to_vertical_is_still_accurate(speed, angle):
-    got = b.flight(speed, angle, alpha=G / 30.0 ** 2)
-    want = ode(speed, angle, G / 30.0 ** 2)
+    # the cases the integrator's first stepper missed by 1e-9..1e-4 (the last four)
+    got = b.flight(speed, angle, alpha=G / 30.0 ** 2, height=1.0)
+    want = ode(speed, angle, G / 30.0 ** 2, height=1.0)
     for key in ("time", "apex_height", "impact_speed"):
+        # series rtol 1e-12 vs DOP853 rtol 1e-13
         assert getattr(got, key) == pytest.approx(want[key], rel=1e-9), key
+    # the range is tiny (down to 1e-5 of the flight's size): to 1e-9 of that size
+    assert got.range == pytest.approx(want["range"], rel=1e-9, abs=1e-9 * want["apex_height"])

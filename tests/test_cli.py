@@ -16,7 +16,7 @@ import sys
 import pytest
 
 import drag_series as ds
-from conftest import G, needs_vertical, ode, reference_optimal_angle
+from conftest import G, ode, reference_optimal_angle
 from drag_series import cli
 
 
@@ -200,7 +200,6 @@ def test_flight_from_a_height_with_drag_constant_against_dop853():
     assert out["launch"]["height"] == 1.2
 
 
-@needs_vertical
 def test_vertical_launch_is_the_closed_form():
     res = run("flight", "--speed", "30", "--angle", "90", "--terminal-velocity", "30", "--json")
     assert res.returncode == 0, res.stderr
