@@ -244,12 +244,17 @@ def _launches(speed, angle, scales, h, wind=(0.0, 0.0)):
 def _problem(u, angle_deg, V=(0.0, 0.0)):
     """The QuadraticDrag (paper's units) of speed ratios ``u`` at ``angle_deg``
     in the wind ``V`` (in v_t): exactly vertical at +-90 degrees (``cos`` is
-    not 0 in floating point)."""
+    not 0 in floating point), and exactly vertical relative to the air when
+    ``|ux0| = |u cos - Vx|`` is at the rounding level of its two terms
+    (8 eps): below about 3e-16 |u0| the compiled stepper returns no landing
+    for ``ux0 > 0`` (measured), and the sign of such an ``ux0`` is rounding
+    noise anyway (e.g. 10 cos 60 deg - 5)."""
     u, angle = np.broadcast_arrays(np.asarray(u, dtype=float), np.asarray(angle_deg, dtype=float))
     rad = np.deg2rad(angle)
     vertical = np.abs(angle) == 90
     ux0 = np.where(vertical, 0.0, u * np.cos(rad)) - V[0]
     uy0 = np.where(vertical, np.sign(angle) * u, u * np.sin(rad)) - V[1]
+    ux0 = np.where(np.abs(ux0) <= 8 * np.finfo(float).eps * (u + abs(V[0])), 0.0, ux0)
     return QuadraticDrag(ux0, uy0, alpha=1.0, g=1.0, fluid_velocity=tuple(V))
 
 

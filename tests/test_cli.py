@@ -316,3 +316,22 @@ def test_help_documents_the_exit_codes(command):
     res = run(command, "--help")
     assert res.returncode == 0 and "exit status: 0 success; 1 output not written" in \
         " ".join(res.stdout.split())
+
+
+def test_strong_gravity_plot_is_written(tmp_path):
+    # issue 15: --g 1e20 --plot was a traceback (the figure's scale is 1e-18 m)
+    png = tmp_path / "t.png"
+    res = run("flight", "--speed", "40", "--angle", "45", "--terminal-velocity", "30",
+              "--g", "1e20", "--plot", str(png))
+    assert res.returncode == 0, res.stderr
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.mark.parametrize("wind_x", ["5", "7"])   # u_x0 = 0 and u_x0 < 0 relative to the air
+def test_tail_wind_faster_than_the_ball_against_dop853(wind_x):
+    res = run("flight", "--speed", "10", "--angle", "60", "--terminal-velocity", "30",
+              "--wind-x", wind_x, "--json")
+    assert res.returncode == 0, res.stderr
+    want = ode(10.0, 60.0, G / 30 ** 2, wind=(float(wind_x), 0.0))
+    for key, value in want.items():
+        assert json.loads(res.stdout)["flight"][key] == pytest.approx(value, rel=1e-9), key
