@@ -78,24 +78,14 @@ class Scales:
         return out
 
 
-@dataclass
-class BallisticFlight:
+class BallisticFlight(continuation.Flight):
     """A flight from the launch point ``(0, height)`` to the ground ``y = 0``,
     SI units: ``time`` [s] and ``range`` [m] at landing; ``apex_time`` [s],
     ``apex_height`` [m above the ground], ``apex_x`` [m], ``apex_speed`` [m/s]
     at the highest point (the launch itself when it goes down or level);
     ``impact_speed`` [m/s] and ``impact_angle`` [degrees, negative below the
     horizontal] at landing.  Floats, or arrays of the broadcast shape of the
-    speeds and angles."""
-
-    time: np.ndarray
-    range: np.ndarray
-    apex_time: np.ndarray
-    apex_height: np.ndarray
-    apex_x: np.ndarray
-    apex_speed: np.ndarray
-    impact_speed: np.ndarray
-    impact_angle: np.ndarray
+    speeds and angles.  The fields of :class:`drag_series.continuation.Flight`."""
 
     def as_dict(self) -> dict:
         """The fields as floats or lists (JSON-ready)."""
