@@ -82,6 +82,9 @@ LANES = 64
 BLOCK = 256
 #: safety factor on the series bound of the step
 SAFETY = 0.9
+#: the motion counts as vertical at its apex when the branch points of the speed
+#: lie within VERTICAL times the time to the apex of the real axis
+VERTICAL = 1e-9
 #: steps per launch after which the launch is given up (status 2)
 MAX_STEPS = 100_000
 #: meaning of the status codes returned per launch
@@ -138,19 +141,26 @@ def _horner(W, j, m, tau):
 
 
 @njit(cache=True, error_model="numpy")
-def _resolvent_lanes(ux, uy, alpha, g, vt, N, W, S, D, acc, speed, unit, G, beta):
+def _resolvent_lanes(ux, uy, vertical, alpha, g, vt, N, W, S, D, acc, speed, unit, G, beta,
+                     flipped):
     """The coefficients ``omega_0 .. omega_{N+1}`` (rows of ``W``) of every lane
     (loops over lanes innermost), with the lanes' speed, time unit, ``g`` times
-    the time unit and ``beta`` written into ``speed, unit, G, beta``.
+    the time unit, ``beta`` and whether ``sigma = -omega`` written into ``speed,
+    unit, G, beta, flipped``.
 
     In the speed unit ``c = |u|`` and the time unit ``c / (g + alpha c^2)``, the
     smaller of the times in which gravity and drag change the velocity, every
-    coefficient is of order one, at any scale."""
+    coefficient is of order one, at any scale.  Where the relative velocity is
+    zero, or the lane falls vertically past its apex (``vertical[j]``: ``u_x``
+    below the rounding of ``u_y`` there), ``sigma = -omega`` exactly (in the
+    unit ``c = |u_y|``), and ``u_x`` is carried by the paper's ratio."""
     L = ux.size
     top = (N - 1) // 2
     for j in range(L):
         s = math.sqrt(ux[j] * ux[j] + uy[j] * uy[j])
-        c = s if s > 0.0 else (vt if alpha > 0 else g)
+        flip = vertical[j] or s == 0.0
+        a = abs(uy[j]) if flip else s
+        c = a if a > 0.0 else (vt if alpha > 0 else g)
         tu = c / (g + alpha * c * c)
         speed[j] = s
         unit[j] = tu
@@ -158,7 +168,8 @@ def _resolvent_lanes(ux, uy, alpha, g, vt, N, W, S, D, acc, speed, unit, G, beta
         beta[j] = ux[j] / c
         W[0, j] = uy[j] / c
         W[1, j] = -G[j] / c
-        S[0, j] = s / c
+        S[0, j] = -W[0, j] if flip else s / c
+        flipped[j] = flip
         W[2, j] = -0.5 * alpha * G[j] * tu * S[0, j]
     for n in range(1, N):
         half = (n - 1) // 2
@@ -175,8 +186,8 @@ def _resolvent_lanes(ux, uy, alpha, g, vt, N, W, S, D, acc, speed, unit, G, beta
             for j in range(L):
                 acc[j] += D[n // 2, j]
         for j in range(L):
-            # sigma = -omega exactly where the relative velocity is zero
-            sn = acc[j] if S[0, j] > 0.0 else -W[n, j]
+            # sigma = -omega exactly on the vertical way down
+            sn = -W[n, j] if flipped[j] else acc[j]
             S[n, j] = sn
             W[n + 2, j] = cn * G[j] * unit[j] * sn
         if n <= top:
@@ -196,8 +207,45 @@ def resolvent_coefficients(ux0, uy0, alpha: float, g: float, order: int):
     W, S = np.empty((N + 2, M)), np.empty((N + 1, M))
     D, acc = np.empty(((N + 1) // 2 + 1, M)), np.empty(M)
     speed, unit, G, beta = (np.empty(M) for _ in range(4))
-    _resolvent_lanes(ux, uy, float(alpha), float(g), vt, N, W, S, D, acc, speed, unit, G, beta)
+    vertical, flipped = np.zeros(M, np.bool_), np.zeros(M, np.bool_)
+    _resolvent_lanes(ux, uy, vertical, float(alpha), float(g), vt, N, W, S, D, acc, speed, unit,
+                     G, beta, flipped)
     return W, unit
+
+
+_MANTISSA = (1 << 52) - 1
+_EXPONENT_ONE = 1023 << 52
+
+
+@njit(cache=True, error_model="numpy")
+def _log2_lanes(x, e):
+    """``x[j] <- log2(x[j])`` for positive normal ``x`` to 1.5e-5 (the exponent
+    from the bits, a quintic fit on the mantissa; ``e`` is scratch): enough for
+    a step size, whose bound is a root of order N - 1 of it, and vectorisable."""
+    bits = x.view(np.int64)
+    for j in range(x.size):
+        e[j] = ((bits[j] >> 52) & 0x7FF) - 1023
+        bits[j] = (bits[j] & _MANTISSA) | _EXPONENT_ONE
+    for j in range(x.size):
+        t = x[j] - 1.0
+        x[j] = e[j] + (1.4354105898135015e-05 + t * (1.4415927069109185 + t * (
+            -0.7072563619643073 + t * (0.4115668090200091 + t * (
+                -0.1898364064830249 + t * 0.04392957083091185)))))
+
+
+@njit(cache=True, error_model="numpy")
+def _exp2_lanes(x, e):
+    """``x[j] <- 2**x[j]`` for ``|x| <= 1000`` to 1.1e-7 relative (a quintic fit on
+    the fraction, the integer part into the exponent bits; ``e`` is scratch)."""
+    for j in range(x.size):
+        n = math.floor(x[j])
+        t = x[j] - n
+        e[j] = n
+        x[j] = 0.9999998960218914 + t * (0.6931546159212204 + t * (0.2401407868303925 + t * (
+            0.055863258390762845 + t * (0.00894622494376769 + t * 0.0018951086414103677))))
+    bits = x.view(np.int64)
+    for j in range(x.size):
+        bits[j] += np.int64(e[j]) << 52
 
 
 @njit(cache=True, error_model="numpy")
@@ -302,33 +350,60 @@ def _root_polynomial(W, j, m, h, shift, tol):
 
 
 @njit(cache=True, error_model="numpy")
-def _landing(W, j, h, y0, y1, BT, wts, K, G, T, beta, Vx, Vy, V):
+def _landing(W, j, h, y0, y1, dy0, dy1, BT, wts, K, G, T, beta, Vx, Vy, V):
     r"""Scaled time (from the step's start) and ``dx, ux, uy`` where ``y = 0``
-    inside the step ``[0, h]`` with ``y(0) = y0 >= 0 >= y(h) = y1``: Newton's
-    method on the quadrature (``dy/dtau = T v_y``) from the secant, safeguarded
-    by bisection."""
+    inside the step ``[0, h]`` with ``y(0) = y0 >= 0 >= y(h) = y1`` and slopes
+    ``dy0, dy1`` (``dy/dtau = T v_y``) at the ends: Newton's method on the
+    quadrature, safeguarded by bisection, from the root of the cubic Hermite
+    interpolant of the ends (error O(h^4): two or three Newton steps)."""
+    lo, hi = 0.0, h
     if y1 == 0.0:
-        tau = h
-    else:
-        lo, hi = 0.0, h
-        tau = h * y0 / (y0 - y1) if y0 > 0 else 0.5 * h
-        for _ in range(100):
-            dx, dy, u1, u2 = _state_at(W, j, tau, BT, wts, K, G, T, beta, Vx, Vy, V)
-            f = y0 + dy
-            if f > 0:
-                lo = tau
-            else:
-                hi = tau
-            if f == 0.0:
-                break
-            df = T * (u2 + Vy)
-            new = tau - f / df if df != 0.0 else 0.5 * (lo + hi)
-            if not (lo < new < hi):
-                new = 0.5 * (lo + hi)
-            if abs(new - tau) <= 2e-16 * tau or hi - lo <= 4e-16 * hi:
-                tau = new
-                break
+        dx, dy, u1, u2 = _state_at(W, j, h, BT, wts, K, G, T, beta, Vx, Vy, V)
+        return h, dx, u1, u2
+    # the Hermite cubic in s = tau / h, its root by safeguarded Newton
+    c0, c1 = y0, dy0 * h
+    c2 = 3.0 * (y1 - y0) - (2.0 * dy0 + dy1) * h
+    c3 = 2.0 * (y0 - y1) + (dy0 + dy1) * h
+    s = y0 / (y0 - y1) if y0 > 0 else 0.5
+    slo, shi = 0.0, 1.0
+    for _ in range(30):
+        f = c0 + s * (c1 + s * (c2 + s * c3))
+        df = c1 + s * (2.0 * c2 + s * 3.0 * c3)
+        if f > 0:
+            slo = s
+        else:
+            shi = s
+        new = s - f / df if df != 0.0 else 0.5 * (slo + shi)
+        if not (slo < new < shi):
+            new = 0.5 * (slo + shi)
+        if abs(new - s) <= 1e-12:
+            s = new
+            break
+        s = new
+    tau = s * h
+    dx, dy, u1, u2 = 0.0, 0.0, 0.0, 0.0
+    for _ in range(100):
+        dx, dy, u1, u2 = _state_at(W, j, tau, BT, wts, K, G, T, beta, Vx, Vy, V)
+        f = y0 + dy
+        if f > 0:
+            lo = tau
+        else:
+            hi = tau
+        if f == 0.0:
+            break
+        df = T * (u2 + Vy)
+        new = tau - f / df if df != 0.0 else 0.5 * (lo + hi)
+        if not (lo < new < hi):
+            new = 0.5 * (lo + hi)
+        if abs(new - tau) <= 1e-15 * tau:
+            # converged: the last correction is below the velocity's accuracy times
+            # an ulp of the time; the state follows to first order
+            step = new - tau
+            return new, dx + T * step * (u1 + Vx), u1, u2
+        if hi - lo <= 4e-16 * hi:
             tau = new
+            break
+        tau = new
     dx, dy, u1, u2 = _state_at(W, j, tau, BT, wts, K, G, T, beta, Vx, Vy, V)
     return tau, dx, u1, u2
 
@@ -371,15 +446,17 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
     steps = np.zeros(L, np.int64)
     t_apex = np.full(L, np.nan)          # apex of the relative motion (u_y = 0)
     delta = np.zeros(L)                  # |u_x| / g there
-    cut = np.zeros(L, np.bool_)          # the step ends exactly at the apex (u_x = 0)
+    cut = np.zeros(L, np.bool_)          # the step ends exactly at the apex
+    vertical = np.zeros(L, np.bool_)     # falling vertically past the apex (to rounding)
+    flipped = np.zeros(L, np.bool_)
     last = np.zeros(L, np.bool_)
     apex_done = np.zeros(L, np.bool_)
     nT = T.size
     t_end = T[nT - 1] if mode == _TRAJECTORY else t_max
     vt = math.sqrt(g / alpha) if alpha > 0 else 0.0
-    lb0 = math.log(rtol) - math.log(N)
-    lb1 = math.log(rtol) - math.log(N + 1)
-    lsafe = math.log(SAFETY)
+    c0, c1 = rtol / N, rtol / (N + 1)
+    lsafe = math.log2(SAFETY)
+    r0, r1, scratch, need = np.empty(L), np.empty(L), np.empty(L), np.empty(L)
     nan = np.nan
     pool = lo
     active = 0
@@ -394,6 +471,7 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
                 t[j] = 0.0
                 steps[j] = 0
                 cut[j] = False
+                vertical[j] = False
                 vx0, vy0 = ux0[i] + Vx, uy0[i] + Vy
                 if uy0[i] > 0:
                     t_apex[j] = nan
@@ -430,15 +508,35 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
             break
 
         # -- the resolvent's coefficients omega_0 .. omega_{N+1} (all lanes) ----
-        _resolvent_lanes(ux, uy, alpha, g, vt, N, W, S, D, acc, speed, unit, G, beta)
+        _resolvent_lanes(ux, uy, vertical, alpha, g, vt, N, W, S, D, acc, speed, unit, G, beta,
+                         flipped)
 
         # -- step sizes (in the time unit of each lane) ----------------------------
+        # the series bound n |omega_n| h^(n-1) <= rtol |omega_1|, n = N, N+1, in base 2
         for j in range(L):
-            a0 = math.log(abs(W[1, j]))
-            a1 = math.log(max(abs(W[N, j]), 1e-300))
-            a2 = math.log(max(abs(W[N + 1, j]), 1e-300))
-            b = min((lb0 + a0 - a1) / (N - 1), (lb1 + a0 - a2) / N) + lsafe
-            hj = math.exp(min(b, 700.0))
+            w1 = abs(W[1, j])
+            r0[j] = min(max(c0 * w1 / max(abs(W[N, j]), 1e-300), 1e-300), 1e300)
+            r1[j] = min(max(c1 * w1 / max(abs(W[N + 1, j]), 1e-300), 1e-300), 1e300)
+        _log2_lanes(r0, scratch)
+        _log2_lanes(r1, scratch)
+        for j in range(L):
+            h[j] = min(r0[j] / (N - 1), r1[j] / N) + lsafe
+        _exp2_lanes(h, scratch)
+        # the apex of the relative motion, where its branch points may be within
+        # reach of the bound: while rising, the speed falls, -du_y/dt <= g + alpha s u_y
+        # and |u_x| decays at most like exp(-alpha s t), so that the apex is at least
+        # u_y / (g + alpha s u_y) ahead and delta >= |u_x| exp(-alpha s u_y / g) / g
+        for j in range(L):
+            r0[j] = -min(alpha * speed[j] * abs(uy[j]) / g, 700.0) * 1.4426950408889634
+        _exp2_lanes(r0, scratch)
+        for j in range(L):
+            ahead = uy[j] / (g + alpha * speed[j] * abs(uy[j]))
+            wide = abs(ux[j]) * r0[j] / g
+            far = KAPPA * KAPPA * (ahead * ahead + wide * wide)
+            reach2 = h[j] * unit[j]
+            need[j] = 1.0 if (W[0, j] > 0.0 and far < reach2 * reach2) else 0.0
+        for j in range(L):
+            hj = h[j]
             if alpha > 0:                    # the pole of the velocity behind
                 hj = min(hj, c_quad / (alpha * (speed[j] + vt) * unit[j]))
             else:                            # exact polynomials: a cap of the time scale
@@ -450,35 +548,37 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
                 continue
             hj = h[j]
             tu = unit[j]
-            # the apex of the relative motion, where it may be within reach of
-            # the bound: while rising, the speed falls, -du_y/dt <= g + alpha s u_y
-            # and |u_x| decays at most like exp(-alpha s t), so that the apex is at
-            # least u_y / (g + alpha s u_y) ahead and delta >= |u_x| e^(-alpha s u_y/g) / g
-            if W[0, j] > 0.0:
-                ahead = uy[j] / (g + alpha * speed[j] * uy[j])
-                wide = abs(ux[j]) * math.exp(-alpha * speed[j] * uy[j] / g) / g
-                if KAPPA * math.hypot(ahead, wide) < hj * tu:
-                    reach = hj / KAPPA
-                    f, df = _horner(W, j, M2, reach)
-                    if f <= 0.0:
-                        # omega is concave and decreasing: Newton's method from the
-                        # right of the root (gravity alone: u_y / g) converges
-                        # monotonically; to full precision where the step may end there
-                        tol = 4e-16 if beta[j] == 0.0 else 1e-3
-                        ta = min(W[0, j] / -W[1, j], reach)
-                        for _ in range(60):
-                            f, df = _horner(W, j, M2, ta)
-                            step = f / df
-                            ta -= step
-                            if abs(step) <= tol * ta:
-                                break
+            if need[j] > 0.0:
+                reach = hj / KAPPA
+                f, df = _horner(W, j, M2, reach)
+                if f <= 0.0:
+                    # omega is concave and decreasing: Newton's method from the
+                    # right of the root (gravity alone: u_y / g) converges
+                    # monotonically
+                    ta = min(W[0, j] / -W[1, j], reach)
+                    tol = 1e-3
+                    for _ in range(100):
                         f, df = _horner(W, j, M2, ta)
-                        t_apex[j] = t[j] + ta * tu
-                        delta[j] = abs(beta[j] / df) * tu
-                        if beta[j] == 0.0 and ta <= hj:
-                            hj = ta
-                            cut[j] = True
-            if beta[j] != 0.0 and not math.isnan(t_apex[j]):
+                        step = f / df
+                        ta -= step
+                        if abs(step) <= tol * ta:
+                            f, df = _horner(W, j, M2, ta)
+                            d = abs(beta[j] / df) * tu
+                            if tol > 4e-16 and d <= VERTICAL * ta * tu and ta <= hj:
+                                tol = 4e-16       # the step ends there: full precision
+                                continue
+                            break
+                    t_apex[j] = t[j] + ta * tu
+                    delta[j] = abs(beta[j] / df) * tu
+                    # branch points within VERTICAL times the time to the apex of
+                    # the real axis: the motion is vertical to rounding there (the
+                    # kink of sigma = |omega| errs by (delta / t)^2), and the step
+                    # ends at the apex
+                    if delta[j] <= VERTICAL * ta * tu and ta <= hj:
+                        hj = ta
+                        cut[j] = True
+            if (beta[j] != 0.0 and not vertical[j] and not cut[j]
+                    and not math.isnan(t_apex[j])):
                 hj = min(hj, KAPPA * math.hypot(t_apex[j] - t[j], delta[j]) / tu)
             remaining = (t_end - t[j]) / tu
             last[j] = hj >= remaining
@@ -514,8 +614,9 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
                 nxt[j] = k
             xe, ye, u1, u2 = x[j] + ends[0, j], y[j] + ends[1, j], ends[2, j], ends[3, j]
             if cut[j]:                       # exactly at the apex of a vertical motion
-                u1, u2 = 0.0, 0.0
+                u2 = 0.0
                 cut[j] = False
+                vertical[j] = True
             done = last[j]
             if mode == _TRAJECTORY:
                 k = nxt[j]
@@ -539,8 +640,9 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
                     apex_done[j] = True
                 airborne = y[j] > 0 or (y[j] == 0 and vy_start > 0)
                 if airborne and ye <= 0:
-                    tl, lx, l1, l2 = _landing(W, j, hj, y[j], ye, BT, wts, K, G[j], tu,
-                                              beta[j], Vx, Vy, Vs)
+                    tl, lx, l1, l2 = _landing(W, j, hj, y[j], ye, tu * vy_start,
+                                              tu * vy_end, BT, wts, K, G[j], tu, beta[j],
+                                              Vx, Vy, Vs)
                     res[0, i], res[1, i] = t[j] + tl * tu, x[j] + lx
                     res[6, i], res[7, i] = l1 + Vx, l2 + Vy
                     done = True
