@@ -15,10 +15,14 @@ __version__ = "0.1.0"
 
 _SUBMODULES = ("taylor", "reference", "problem", "quadratic", "limits", "reduction",
                "parker", "hodograph", "invariants", "general_drag", "shear",
-               "convergence", "continuation", "cli", "scorecard", "examples", "ballistics")
-_CLASSES = {"PowerLinearDrag": "general_drag", "ShearFlow": "shear"}
+               "convergence", "continuation", "kernels", "cli", "scorecard", "examples",
+               "ballistics", "units", "cluster")
+#: the public names outside the submodules, and the module each comes from
+_CLASSES = {"PowerLinearDrag": "general_drag", "ShearFlow": "shear",
+            "trajectory": "continuation", "flight": "continuation", "Flight": "continuation",
+            "radius": "convergence", "singularity": "convergence"}
 
-__all__ = ["QuadraticDrag", "PowerLinearDrag", "ShearFlow", *_SUBMODULES]
+__all__ = ["QuadraticDrag", *_CLASSES, *_SUBMODULES]
 
 
 def __getattr__(name):

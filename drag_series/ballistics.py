@@ -37,7 +37,8 @@ import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
 from . import _validate as check
-from . import continuation, examples
+from . import continuation, units
+from .units import drag_constant  # noqa: F401  (part of this module's API)
 from .quadratic import QuadraticDrag
 
 __all__ = ["SPEED_RATIO", "MAX_HEIGHT_RATIO", "MAX_TIME_RATIO", "Scales", "BallisticFlight",
@@ -112,67 +113,6 @@ class Aim:
 
 class OutOfReach(ValueError):
     """The target of :func:`aim` cannot be reached at the given speed."""
-
-
-# ---------------------------------------------------------------------------
-# the drag as the user quotes it
-# ---------------------------------------------------------------------------
-def drag_constant(*, terminal_velocity=None, alpha=None, k=None, mass=None, diameter=None,
-                  cross_section=None, drag_coefficient=None,
-                  fluid_density=examples.AIR_DENSITY, g=examples.G) -> float:
-    r"""The quadratic-drag constant :math:`\alpha` [1/m], from exactly ONE of
-
-    * ``terminal_velocity`` :math:`v_t` [m/s]: :math:`\alpha = g/v_t^2`;
-    * ``alpha`` [1/m] itself;
-    * ``k`` [s^2/m^2], the drag per unit weight :math:`k = 1/v_t^2` some papers
-      quote (:math:`\ddot{\mathbf x} = -gk|\mathbf v|\mathbf v - g\hat{\mathbf y}`):
-      :math:`\alpha = gk`;
-    * ``mass`` [kg] and ``drag_coefficient`` with either ``diameter`` [m] of a
-      sphere or ``cross_section`` :math:`A` [m^2]:
-      :math:`\alpha = C_d\varrho A/(2m)` (``fluid_density`` :math:`\varrho`
-      [kg/m^3]).
-
-    Raises ``ValueError`` when the drag is missing, given twice, or incomplete.
-    """
-    g = check.positive("g", g, scalar=True)
-    body = {"mass": mass, "drag_coefficient": drag_coefficient, "diameter": diameter,
-            "cross_section": cross_section}
-    ways = {"terminal_velocity": terminal_velocity, "alpha": alpha, "k": k}
-    given = [name for name, v in ways.items() if v is not None]
-    body_given = [name for name, v in body.items() if v is not None]
-    if body_given:
-        given.append(" and ".join(body_given))
-    ways_text = ("exactly one way: terminal_velocity, alpha, k, or mass and drag_coefficient "
-                 "with diameter or cross_section")
-    if not given:
-        raise ValueError(f"the drag is missing: give it in {ways_text}")
-    if len(given) > 1:
-        raise ValueError(f"the drag is given in {len(given)} ways ({'; '.join(given)}), not "
-                         f"both: give it in {ways_text}")
-    if terminal_velocity is not None:
-        vt = check.positive("terminal_velocity", terminal_velocity, scalar=True)
-        alpha = g / vt / vt
-        if not _TINY <= alpha <= sys.float_info.max:
-            raise ValueError(f"terminal_velocity = {terminal_velocity!r} m/s gives alpha = "
-                             f"g/v_t^2 = {alpha!r} 1/m, outside the normal float64 range")
-        return alpha
-    if alpha is not None:
-        return check.positive("alpha", alpha, scalar=True)
-    if k is not None:
-        return g * check.positive("k", k, scalar=True)
-    if (diameter is None) == (cross_section is None):
-        raise ValueError("a body's drag needs exactly one of diameter and cross_section (got "
-                         f"{'both' if diameter is not None else 'neither'})")
-    for name in ("mass", "drag_coefficient"):
-        if body[name] is None:
-            raise ValueError(f"a body's drag needs mass and drag_coefficient ({name} missing)")
-    if diameter is not None:
-        return examples.sphere_alpha(mass, diameter, drag_coefficient, fluid_density)
-    area = check.positive("cross_section", cross_section, scalar=True)
-    m = check.positive("mass", mass, scalar=True)
-    cd = check.positive("drag_coefficient", drag_coefficient, scalar=True)
-    rho = check.positive("fluid_density", fluid_density, scalar=True)
-    return cd * rho * area / (2 * m)
 
 
 # ---------------------------------------------------------------------------
@@ -271,7 +211,7 @@ def _series_flight(problem, h, rtol, t_max):
     return f
 
 
-def flight(speed, angle, alpha, g=examples.G, height=0.0, wind=(0.0, 0.0),
+def flight(speed, angle, alpha, g=units.G, height=0.0, wind=(0.0, 0.0),
            rtol=1e-12) -> BallisticFlight:
     r"""The flight of the launch at ``speed`` [m/s] and ``angle`` [degrees
     above the horizontal, in :math:`[-90, 90]`] from the point ``(0, height)``
@@ -309,7 +249,7 @@ def flight(speed, angle, alpha, g=examples.G, height=0.0, wind=(0.0, 0.0),
                            si(f.impact_speed, V), si(f.impact_angle, 1.0))
 
 
-def trajectory(speed, angle, alpha, t, g=examples.G, height=0.0, wind=(0.0, 0.0),
+def trajectory(speed, angle, alpha, t, g=units.G, height=0.0, wind=(0.0, 0.0),
                rtol=1e-12):
     """``(x, y, vx, vy)`` [m, m above the ground, m/s] at the times ``t`` [s,
     >= 0, any shape] of ONE launch (scalars ``speed``, ``angle``), continued
@@ -324,7 +264,7 @@ def trajectory(speed, angle, alpha, t, g=examples.G, height=0.0, wind=(0.0, 0.0)
     return x * s.length, (y + h) * s.length, vx * s.speed, vy * s.speed
 
 
-def radius(speed, angle, alpha, g=examples.G, wind=(0.0, 0.0)) -> float:
+def radius(speed, angle, alpha, g=units.G, wind=(0.0, 0.0)) -> float:
     """The convergence radius [s] of the paper's series of Phi about the
     launch (:func:`drag_series.convergence.radius`, in the paper's units)."""
     from . import convergence
@@ -344,7 +284,7 @@ def _vertical_times(u, h):
     return rise, fall
 
 
-def vertical_flight(speed, alpha, g=examples.G, height=0.0) -> BallisticFlight:
+def vertical_flight(speed, alpha, g=units.G, height=0.0) -> BallisticFlight:
     r"""The flight of a launch straight up at ``speed`` >= 0 [m/s] (``speed =
     0``: a drop) from ``height`` [m] in still air, in closed form.  With
     :math:`v_t = \sqrt{g/\alpha}` the rise is
@@ -367,7 +307,7 @@ def vertical_flight(speed, alpha, g=examples.G, height=0.0) -> BallisticFlight:
                            impact * s.speed, -90.0)
 
 
-def vacuum_flight(speed, angle, g=examples.G, height=0.0) -> BallisticFlight:
+def vacuum_flight(speed, angle, g=units.G, height=0.0) -> BallisticFlight:
     r"""The same launch without air, in closed form (the parabola from
     ``(0, height)``): :math:`T = (v_{y,0} + \sqrt{v_{y,0}^2 + 2gh})/g`,
     :math:`X = v_{x,0}T`, apex at :math:`\max(v_{y,0}, 0)/g`, impact speed
@@ -388,7 +328,7 @@ def vacuum_flight(speed, angle, g=examples.G, height=0.0) -> BallisticFlight:
                            math.degrees(math.atan2(-root, vx)))
 
 
-def vacuum_optimal_angle(speed, g=examples.G, height=0.0) -> OptimalAngle:
+def vacuum_optimal_angle(speed, g=units.G, height=0.0) -> OptimalAngle:
     r"""Without air: :math:`\tan\theta = v_0/\sqrt{v_0^2 + 2gh}`, range
     :math:`(v_0/g)\sqrt{v_0^2 + 2gh}`."""
     speed = check.positive("speed", speed, scalar=True)
@@ -413,7 +353,7 @@ def _ranges(u, theta, h, rtol):
     return np.asarray(_series_flight(p, h, rtol, _t_max(u, h, 0.0)).range, dtype=float)
 
 
-def optimal_angle(speed, alpha, g=examples.G, height=0.0, rtol=1e-12) -> OptimalAngle:
+def optimal_angle(speed, alpha, g=units.G, height=0.0, rtol=1e-12) -> OptimalAngle:
     r"""The launch angle of longest range over level ground for ``speed``
     [m/s] from ``height`` [m], still air, and that range: an
     :class:`OptimalAngle` (degrees, m).
@@ -506,7 +446,7 @@ def _miss(u, h, X, Y, theta, rtol):
     return out, times, reach
 
 
-def aim(speed, alpha, target, g=examples.G, height=0.0, rtol=1e-12) -> Aim:
+def aim(speed, alpha, target, g=units.G, height=0.0, rtol=1e-12) -> Aim:
     r"""The launch angles [degrees, low first] at ``speed`` [m/s] from
     ``(0, height)`` whose trajectories pass through ``target = (x, y)`` [m,
     ``x > 0``, ``y >= 0`` above the ground], in still air, and the times [s]
@@ -574,7 +514,7 @@ def aim(speed, alpha, target, g=examples.G, height=0.0, rtol=1e-12) -> Aim:
 # ---------------------------------------------------------------------------
 # tables
 # ---------------------------------------------------------------------------
-def range_table(speed, angle, alpha, g=examples.G, height=0.0, wind=(0.0, 0.0),
+def range_table(speed, angle, alpha, g=units.G, height=0.0, wind=(0.0, 0.0),
                 rtol=1e-12) -> dict:
     """The flights of many launches in ONE batch (:func:`flight`): ``speed``
     [m/s] and ``angle`` [degrees] broadcast to one dimension.  Returns a dict

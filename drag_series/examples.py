@@ -62,54 +62,9 @@ __all__ = [
     "backward_blowup_time",
 ]
 
-#: standard gravity [m/s^2] (the command line's default)
-G = 9.81
-#: density of air at sea level and 15 degrees C [kg/m^3]
-AIR_DENSITY = 1.225
-
-
-# ---------------------------------------------------------------------------
-# drag constants
-# ---------------------------------------------------------------------------
-def sphere_alpha(mass, diameter, drag_coefficient, fluid_density=AIR_DENSITY):
-    r"""The quadratic-drag constant of a sphere, :math:`\alpha = C_d\varrho A/(2m_p)`
-    with :math:`A = \pi d^2/4` (the shorthand defined after
-    ``eq:basicproblemodevec``).  SI units: ``mass`` [kg], ``diameter`` [m],
-    ``fluid_density`` [kg/m^3]; returns :math:`\alpha` [1/m].
-
-    >>> round(sphere_alpha(0.145, 0.074, 0.35), 7)   # a baseball
-    0.0063586
-    """
-    m = check.positive("mass", mass, scalar=True)
-    d = check.positive("diameter", diameter, scalar=True)
-    cd = check.positive("drag_coefficient", drag_coefficient, scalar=True)
-    rho = check.positive("fluid_density", fluid_density, scalar=True)
-    return cd * rho * (np.pi * d * d / 4) / (2 * m)
-
-
-def alpha_from_terminal_velocity(terminal_velocity, g=G):
-    r""":math:`\alpha = g/v_t^2` (the terminal fall :math:`\mathbf u = (0,-v_t)`
-    balances ``eq:basicproblemodevec``: :math:`\alpha v_t^2 = g`)."""
-    vt = check.positive("terminal_velocity", terminal_velocity, scalar=True)
-    g = check.positive("g", g, scalar=True)
-    return g / vt ** 2
-
-
-def terminal_velocity(alpha, g=G):
-    r""":math:`v_t = \sqrt{g/\alpha}`, the paper's velocity scale :math:`v_\infty`
-    (section ``sec:num_illustr``)."""
-    alpha = check.positive("alpha", alpha, scalar=True)
-    g = check.positive("g", g, scalar=True)
-    return float(np.sqrt(g / alpha))
-
-
-def drag_coefficient_for_terminal_velocity(terminal_velocity, mass, diameter,
-                                           fluid_density=AIR_DENSITY, g=G):
-    r"""The drag coefficient that gives a sphere the terminal velocity
-    :math:`v_t`: :math:`C_d = 2 m_p g/(\varrho A v_t^2)`, the inverse of
-    :func:`sphere_alpha` and :func:`alpha_from_terminal_velocity`."""
-    alpha = alpha_from_terminal_velocity(terminal_velocity, g)
-    return alpha / sphere_alpha(mass, diameter, 1.0, fluid_density)
+# the units and drag constants live in drag_series.units (re-exported here)
+from .units import (AIR_DENSITY, G, alpha_from_terminal_velocity,  # noqa: E402,F401
+                    drag_coefficient_for_terminal_velocity, sphere_alpha, terminal_velocity)
 
 
 def launch(speed, angle_deg, terminal_velocity=None, *, drag_constant=None, mass=None,
@@ -132,7 +87,7 @@ def launch(speed, angle_deg, terminal_velocity=None, *, drag_constant=None, mass
     ``fluid_density``).  For launches from a height, and the flight's
     quantities, see :mod:`drag_series.ballistics`.
     """
-    from .ballistics import drag_constant as _alpha
+    from .units import drag_constant as _alpha
     speed = check.positive("speed", speed, scalar=True)
     angle = check.real_scalar("angle_deg", angle_deg)
     if not -90 <= angle <= 90:

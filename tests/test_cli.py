@@ -225,14 +225,19 @@ def test_flight_json_new_keys_against_dop853():
 
 
 def test_huge_gravity_is_a_tiny_flight_not_an_error():
-    # issue 15: g = 1e30 lasts about 1e-29 s; in units v_t/g the flight is that of g = 1
+    # issue 15: g = 1e15 lasts about 1e-14 s; in units v_t/g the flight is that of g = 1
     res = run("flight", "--speed", "40", "--angle", "45", "--terminal-velocity", "30",
-              "--g", "1e30", "--json")
+              "--g", "1e15", "--json")
     assert res.returncode == 0, res.stderr
     F = json.loads(res.stdout)["flight"]
     want = ode(40 / 30, 45.0, 1.0, g=1.0)   # the same launch in the paper's units
-    assert F["time"] == pytest.approx(want["time"] * 30 / 1e30, rel=1e-9)
-    assert F["range"] == pytest.approx(want["range"] * 30 ** 2 / 1e30, rel=1e-9)
+    assert F["time"] == pytest.approx(want["time"] * 30 / 1e15, rel=1e-9)
+    assert F["range"] == pytest.approx(want["range"] * 30 ** 2 / 1e15, rel=1e-9)
+    # beyond the library's range of scales (1e-20 .. 1e20): one line naming g, exit 2
+    res = run("flight", "--speed", "40", "--angle", "45", "--terminal-velocity", "30",
+              "--g", "1e30")
+    assert res.returncode == 2 and res.stderr.count("\n") == 1
+    assert "g must be of magnitude in [1e-20, 1e+20]" in res.stderr and "1e+30" in res.stderr
 
 
 def test_optimal_angle_json_against_the_variational_slope():

@@ -38,6 +38,7 @@ import math
 import mpmath
 import numpy as np
 from llvmlite import ir
+from mpmath.libmp import from_float, mpf_add
 from numba import njit
 from numba.core import cgutils, types
 from numba.extending import intrinsic
@@ -56,7 +57,7 @@ STATUS = {0: "ok", 1: "stalled (step size not positive or below an ulp of t)",
           2: f"more than {MAX_STEPS} steps"}
 #: default tolerance and order of the double-double stepper
 RTOL = 1e-30
-ORDER = 50
+ORDER = 36
 
 
 # ---------------------------------------------------------------------------
@@ -101,6 +102,17 @@ def dd_add(a, b):
     e += t
     s, e = quick_two_sum(s, e)
     e += f
+    return quick_two_sum(s, e)
+
+
+@njit(inline="always", cache=True, error_model="numpy")
+def dd_acc(a, b):
+    """``a + b`` with the "sloppy" double-double addition (one two_sum): an
+    error of ``u (|a| + |b|)`` rather than ``u |a + b|``, as good as
+    :func:`dd_add` for the running sums of the recurrence and the node
+    products, whose error is ``u`` times the sum of the moduli anyway."""
+    s, e = two_sum(a[0], b[0])
+    e += a[1] + b[1]
     return quick_two_sum(s, e)
 
 
@@ -204,15 +216,17 @@ def to_dd(value):
 
 
 def from_dd(hi, lo):
-    """The mpf ``hi + lo`` (exact when the working precision allows it; elementwise
-    object array for arrays)."""
+    """The mpf ``hi + lo`` rounded to the working precision (exact from 106 bits
+    on); an object array of the shape of ``hi`` for arrays."""
+    prec, make = mpmath.mp.prec, mpmath.mp.make_mpf
     if np.ndim(hi) == 0:
-        return mpmath.mpf(float(hi)) + mpmath.mpf(float(lo))
-    h, l = np.asarray(hi, dtype=float), np.asarray(lo, dtype=float)
-    out = np.empty(h.shape, dtype=object)
-    for idx in np.ndindex(h.shape):
-        out[idx] = mpmath.mpf(float(h[idx])) + mpmath.mpf(float(l[idx]))
-    return out
+        return make(mpf_add(from_float(float(hi)), from_float(float(lo)), prec, "n"))
+    h = np.asarray(hi, dtype=float)
+    values = [make(mpf_add(from_float(a), from_float(b), prec, "n"))
+              for a, b in zip(h.ravel().tolist(), np.asarray(lo, dtype=float).ravel().tolist())]
+    out = np.empty(h.size, dtype=object)
+    out[:] = values
+    return out.reshape(h.shape)
 
 
 def _split_array(values):
@@ -305,9 +319,9 @@ def _resolvent(ux, uy, flip_in, alpha, g, vt, N, W, S, D):
         else:
             acc = (0.0, 0.0)
             for k in range(half + 1):
-                acc = dd_add(acc, dd_mul(_get(W, k), _get(W, n - k)))
+                acc = dd_acc(acc, dd_mul(_get(W, k), _get(W, n - k)))
             for k in range(1, half + 1):
-                acc = dd_sub(acc, dd_mul(_get(S, k), _get(S, n - k)))
+                acc = dd_acc(acc, dd_neg(dd_mul(_get(S, k), _get(S, n - k))))
             if n % 2 == 0:
                 acc = dd_add(acc, _get(D, n // 2))
             sn = acc
@@ -353,7 +367,7 @@ def _state_at(W, tau, BT, wts, K, G, T, beta, Vx, Vy, H, V):
     for r in range(R):
         acc = (0.0, 0.0)
         for n in range(N2):
-            acc = dd_add(acc, dd_mul((BT[n, r, 0], BT[n, r, 1]), _get(H, n)))
+            acc = dd_acc(acc, dd_mul((BT[n, r, 0], BT[n, r, 1]), _get(H, n)))
         _set(V, r, acc)
     ix = (0.0, 0.0)
     iy = (0.0, 0.0)
@@ -538,7 +552,7 @@ def _dd_scalar(value):
     return to_dd(value)
 
 
-def run_dd(ux0, uy0, alpha, g, fluid_velocity, rtol: float = RTOL, order: int = ORDER,
+def run_dd(ux0, uy0, alpha, g, fluid_velocity, rtol: float = RTOL, order: int | None = None,
            T=None, y0=0.0):
     """The double-double stepper on ``M`` launches, states at the sorted float64
     times ``T`` (from 0, shape ``(nT,)``).
@@ -562,7 +576,7 @@ def run_dd(ux0, uy0, alpha, g, fluid_velocity, rtol: float = RTOL, order: int = 
     M = ux.shape[0]
     uy = _dd_array(uy0, M)
     ys = _dd_array(y0, M)
-    N = int(order)
+    N = ORDER if order is None else int(order)
     if N < 4:
         raise ValueError(f"order must be >= 4, got {order}")
     BT, wts, K = node_matrix_dd(N)
@@ -576,16 +590,21 @@ def run_dd(ux0, uy0, alpha, g, fluid_velocity, rtol: float = RTOL, order: int = 
     return out[0], out[1], status
 
 
-def trajectory_mp(problem, T, rtol=RTOL, order=ORDER, dps=30):
+def trajectory_mp(problem, T, rtol=RTOL, order=None, dps=30):
     """Drop-in for ``continuation._trajectory_mp`` on a problem with the quadratic
     kernel (``problem.kernel_parameters()`` not None, launched from the
-    origin): object array ``(4, M, len(T))`` of mpf at ``dps`` digits, NaN
-    (mpf) where a launch failed (see the returned status of :func:`run_dd`)."""
+    origin, ``dps <= 30``): object array ``(4, M, len(T))`` of mpf at ``dps``
+    digits for the sorted unique float64 times ``T``.  ``rtol`` is raised to
+    :data:`RTOL` at least; ``order=None`` takes :data:`ORDER`.  Raises
+    RuntimeError if a launch cannot be computed (as the mpmath path does)."""
     spec = problem.kernel_parameters()
     M = int(np.prod(problem.batch_shape, dtype=int)) if problem.batch_shape else 1
     ux0 = np.broadcast_to(np.asarray(spec["ux0"], dtype=float), (M,))
     uy0 = np.broadcast_to(np.asarray(spec["uy0"], dtype=float), (M,))
     hi, lo, status = run_dd(ux0, uy0, spec["alpha"], spec["g"], spec["fluid_velocity"],
-                            max(float(rtol), RTOL), order, T)
+                            max(float(rtol), RTOL), ORDER if order is None else order, T)
+    bad = np.nonzero(status)[0]
+    if bad.size:
+        raise RuntimeError(f"launch {int(bad[0])}: {STATUS[int(status[bad[0]])]}")
     with mpmath.workdps(dps):
-        return from_dd(hi, lo) * 1  # *1 rounds to the working precision
+        return from_dd(hi, lo)
