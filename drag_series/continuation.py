@@ -96,6 +96,10 @@ SAFETY = 0.9
 CHUNK = 4096
 _TINY = np.finfo(float).tiny
 _LOG_SAFETY = math.log(SAFETY)
+#: up to this many digits, the ``dps`` trajectory of a problem with a compiled
+#: stepper runs on its double-double version (:mod:`drag_series.kernels.quadratic_dd`,
+#: about 31 digits), above it on mpmath
+DOUBLE_DOUBLE_DPS = 30
 #: components of the state, in this order
 STATE = ("x", "y", "vx", "vy")
 _MAX_STEPS = 100_000
@@ -814,16 +818,19 @@ def trajectory(problem, t, rtol: float = 1e-12, dps: int | None = None,
         Relative tolerance per step, ``0 < rtol < 1``; at least ``1e-15`` in
         float64, at least ``10**(1-dps)`` with ``dps``.
     dps : int or None
-        None: float64, vectorized over the batch.  An integer ``>= 15``: mpmath
-        at ``dps`` digits, launch by launch; the results are then numpy object
-        arrays of ``mpmath.mpf``.
+        None: float64, vectorized over the batch.  An integer ``>= 15``:
+        ``dps`` digits, launch by launch, the results numpy object arrays of
+        ``mpmath.mpf``; on a compiled stepper up to :data:`DOUBLE_DOUBLE_DPS`
+        digits in double-double arithmetic (``order`` then defaults to its own),
+        else in mpmath.
     order : int or None
         Truncation order of each step (``>= 4``); default :func:`resolvent_order`
         on a compiled stepper, else :func:`default_order`.
     threads : int or None
-        Threads of the compiled stepper (default: one per core); batches of at
-        most :data:`drag_series.kernels.quadratic.BLOCK` launches run in the
-        calling thread.
+        Threads of the compiled stepper (default: one per core); ``threads=1``
+        and batches of at most
+        :data:`drag_series.kernels.quadratic.SERIAL_LAUNCHES` launches run in
+        the calling thread.
 
     Returns
     -------
@@ -841,6 +848,8 @@ def trajectory(problem, t, rtol: float = 1e-12, dps: int | None = None,
         raise ValueError(f"t must be >= 0, got min(t) = {t_in.min()!r}")
     dps = check.dps(dps)
     rtol = _check_rtol(rtol, dps)
+    double_double = dps is not None and dps <= DOUBLE_DOUBLE_DPS and _has_kernel(problem, None)
+    order_given = order
     order = _check_order(order, rtol, _has_kernel(problem, dps))
     threads = _check_threads(threads)
     shape = problem.batch_shape + t_in.shape
@@ -854,6 +863,9 @@ def trajectory(problem, t, rtol: float = 1e-12, dps: int | None = None,
         return tuple(empty.copy() for _ in range(4))
     if dps is None:
         out = _trajectory_float(problem, T, rtol, order, threads)
+    elif double_double:
+        from .kernels import quadratic_dd
+        out = quadratic_dd.trajectory_mp(problem, T, rtol, order_given, dps)
     else:
         out = _trajectory_mp(problem, T, rtol, order, dps)
     if inverse is not None:

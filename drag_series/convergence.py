@@ -77,7 +77,9 @@ from scipy.integrate import solve_ivp
 
 from . import _validate as check
 from . import taylor
-from .parker import parker_F
+from .drag_laws import QUADRATIC
+from .drag_laws import QUADRATIC_SHEAR as SHEAR
+from .special import parker_F
 
 __all__ = [
     "Estimate",
@@ -103,7 +105,6 @@ __all__ = [
     "original_singularity",
     "velocity_radius",
     "reference_flight_times",
-    "full_flight_angle",
     "partial_sum_errors",
 ]
 
@@ -132,9 +133,9 @@ class Estimate:
 # helpers
 # ---------------------------------------------------------------------------
 def _quadratic(problem, who):
-    """Check that ``problem`` is a QuadraticDrag with ``alpha > 0``; return it."""
-    from .quadratic import QuadraticDrag
-    if not isinstance(problem, QuadraticDrag):
+    """Check that ``problem`` is quadratic drag in a uniform fluid (its
+    ``drag_law``) with ``alpha > 0``; return it."""
+    if not _is_quadratic(problem):
         raise ValueError(f"{who} is specific to QuadraticDrag (the first integral of "
                          f"eq:basicproblemreducew), got {type(problem).__name__}; use a "
                          f"coefficient method (recurrence, dlog-pade, domb-sykes)")
@@ -175,8 +176,7 @@ def velocity_coefficients(problem, order: int = 200, dps: int = 60) -> list:
     by series division in the engine: the plain power series of the velocity,
     as opposed to the paper's ratio of series ``eq:u_x-terms``."""
     check.single_launch(problem, "velocity_coefficients")
-    from .shear import ShearFlow
-    if isinstance(problem, ShearFlow):
+    if problem.drag_law == SHEAR:
         raise ValueError("velocity_coefficients needs a resolvent Phi with u_x = ux0/phi "
                          "(QuadraticDrag, PowerLinearDrag); ShearFlow has u_x = gamma g Psi/Psi''")
     a = problem.coefficients(order + 1, dps=dps)
@@ -876,8 +876,7 @@ def _speed_squared(problem, state, rate):
     shear flow ``V = (gamma y, 0)`` of :class:`~drag_series.shear.ShearFlow`)."""
     x, y, vx, vy = state
     _, _, dvx, dvy = rate
-    from .shear import ShearFlow
-    if isinstance(problem, ShearFlow):
+    if problem.drag_law == SHEAR:
         gamma = complex(np.asarray(problem.gamma))
         ux, dux = vx - gamma * y, dvx - gamma * vy
         uy, duy = vy, dvy
@@ -941,8 +940,7 @@ def original_singularity(problem, guess, rtol: float = 1e-12, atol: float = 1e-1
 # ---------------------------------------------------------------------------
 def _estimate(problem, method, order, dps):
     if method == "auto":
-        from .quadratic import QuadraticDrag
-        method = "direct" if isinstance(problem, QuadraticDrag) else "recurrence"
+        method = "direct" if _is_quadratic(problem) else "recurrence"
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
     if method == "direct":
@@ -965,15 +963,15 @@ def _estimate(problem, method, order, dps):
     if method == "recurrence":
         return recurrence_fit(a, dps=dps)
     if method == "dlog-pade":
-        from .shear import ShearFlow
         # the square root sits in the highest derivative of the resolvent equation
-        return dlog_pade(a, derivative=3 if isinstance(problem, ShearFlow) else 2, dps=dps)[0]
+        return dlog_pade(a, derivative=3 if problem.drag_law == SHEAR else 2, dps=dps)[0]
     return domb_sykes(a)[3]
 
 
 def _is_quadratic(problem):
-    from .quadratic import QuadraticDrag
-    return isinstance(problem, QuadraticDrag)
+    """Quadratic drag in a uniform fluid (the problem's ``drag_law``): the
+    singularity locators of Parker's first integral apply."""
+    return problem.drag_law == QUADRATIC
 
 
 def _zero_drag(problem):
@@ -1032,34 +1030,6 @@ def reference_flight_times(problem, t_max: float = 1000.0, rtol: float = 1e-12,
     ev = flight_events(problem, t_max=t_max, rtol=rtol, atol=atol)
     up = np.asarray(problem.initial_state()[3]) > 0
     return np.where(up, ev.apex_time, np.nan), np.where(up, ev.time, np.nan)
-
-
-def full_flight_angle(v0_over_vt, lo: float = 0.5, hi: float = 89.5):
-    r"""The launch angle :math:`\theta_c` (degrees) at which the radius equals
-    the time of flight, :math:`R = T_\text{flight}`, for the launch speed
-    ``v0_over_vt`` in units of the terminal speed :math:`v_t = \sqrt{g/\alpha}`
-    (by the scaling :math:`t\sqrt{\alpha g}`, :math:`\mathbf u/v_t` the
-    answer depends on nothing else).  Below :math:`\theta_c` one series of
-    :math:`\Phi` about :math:`t = 0` converges over the whole flight, above it
-    it cannot.  Brent's method on :math:`R(\theta) - T_\text{flight}(\theta)`
-    with :func:`direct_singularity` and :func:`reference_flight_times`
-    (:math:`\alpha = g = 1`).  In the vacuum limit :math:`v_0/v_t \to 0`,
-    :math:`t_* = (u_{y,0} + i u_{x,0})/g`, :math:`R = v_0/g`,
-    :math:`T_\text{flight} = 2v_0\sin\theta/g`, so :math:`\theta_c \to 30^\circ`.
-    """
-    from scipy.optimize import brentq
-    from .quadratic import QuadraticDrag
-    v = check.positive("v0_over_vt", v0_over_vt)
-    if np.ndim(v):
-        return np.array([full_flight_angle(float(x), lo, hi) for x in np.ravel(v)]).reshape(np.shape(v))
-    if not (0 < lo < hi < 90):
-        raise ValueError(f"need 0 < lo < hi < 90 (degrees), got lo={lo!r}, hi={hi!r}")
-
-    def f(angle):
-        p = QuadraticDrag.from_launch(float(v), angle)
-        return abs(direct_singularity(p)) - float(reference_flight_times(p)[1])
-
-    return brentq(f, lo, hi, xtol=1e-10)
 
 
 def partial_sum_errors(problem, orders, t, position: bool = True):

@@ -35,6 +35,7 @@ import sympy
 from scipy.optimize import brentq
 
 from . import _validate as check
+from .drag_laws import POWER_LINEAR
 from .quadratic import PhiPartialSum, UniformFluidProblem
 from .taylor import Series, derivative, integral, power
 
@@ -133,6 +134,7 @@ class PowerLinearDrag(UniformFluidProblem):
     """
 
     _parameter_names = ("ux0", "uy0", "alpha", "beta", "k", "g")
+    drag_law = POWER_LINEAR
     symbols = SYMBOLS
 
     def __init__(self, ux0, uy0, alpha, beta, k, g=1.0, fluid_velocity=(0.0, 0.0)):

@@ -46,7 +46,8 @@ import sympy
 from scipy.integrate import quad
 
 from . import _validate as check
-from .parker import _single, parker_F
+from .parker import _single
+from .special import parker_F
 from .quadratic import SYMBOLS as _QSYMBOLS
 
 __all__ = [

@@ -46,7 +46,7 @@ import numpy as np
 import sympy
 
 from . import _validate as check
-from .parker import parker_F
+from .special import parker_F
 from .problem import _expand
 from .hodograph import SYMBOLS as _HSYMBOLS
 

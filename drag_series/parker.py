@@ -43,6 +43,7 @@ from scipy.integrate import quad
 from . import _validate as check
 from . import taylor
 from .quadratic import SYMBOLS, QuadraticDrag
+from .special import parker_F  # noqa: F401  (Parker's bracket, part of this module's API)
 
 __all__ = [
     "parker_F",
@@ -66,16 +67,6 @@ def _single(problem, who):
         raise ValueError(f"{who} needs a QuadraticDrag problem, got {type(problem).__name__}")
     check.single_launch(problem, who)
     return float(problem.ux0), float(problem.uy0), float(problem.alpha), float(problem.g)
-
-
-def parker_F(w):
-    r""":math:`F(w) = w\sqrt{1+w^2} + \operatorname{arsinh} w` (the bracket of ``eq:parkermess``),
-    with :math:`F' = 2\sqrt{1+w^2}`; real or complex ``w`` (principal branches).
-    The same function gives Didion's :math:`\xi(\theta) = F(\tan\theta)/2` and the
-    hodograph's :math:`G(\theta) = F(\tan\theta)`."""
-    w = np.asarray(w)
-    w = w.astype(complex if np.iscomplexobj(w) else float)
-    return w * np.sqrt(1.0 + w * w) + np.arcsinh(w)
 
 
 def w_from_state(problem, vx, vy):

@@ -222,6 +222,9 @@ class Problem:
                                    height=height, threads=threads)
 
     # -- the drivers' protocol ---------------------------------------------------------
+    #: the name of the drag law (:mod:`drag_series.drag_laws`), or None: the
+    #: singularity locators that know a law by name apply to it
+    drag_law = None
     #: whether the equations are independent of the position (then a launch
     #: height is a shift of y; :func:`drag_series.continuation.flight`)
     translation_invariant = False

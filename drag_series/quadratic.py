@@ -28,6 +28,7 @@ import mpmath
 import numpy as np
 
 from . import _validate as check
+from .drag_laws import QUADRATIC
 from .problem import PartialSum, Problem, _expand
 from .taylor import Series, derivative, elementary, integral, sqrt
 
@@ -249,6 +250,7 @@ class QuadraticDrag(UniformFluidProblem):
     """
 
     _parameter_names = ("ux0", "uy0", "alpha", "g")
+    drag_law = QUADRATIC
 
     def __init__(self, ux0, uy0, alpha=1.0, g=1.0, fluid_velocity=(0.0, 0.0)):
         self._set_launch(ux0, uy0, g, fluid_velocity, horizontal_required=False)

@@ -37,6 +37,7 @@ import sympy
 from scipy.integrate import solve_ivp
 
 from . import _validate as check
+from .drag_laws import QUADRATIC_SHEAR
 from .problem import PartialSum, Problem, _expand, integrate_from_zero
 from .taylor import Series, derivative, integral, sqrt
 
@@ -197,6 +198,7 @@ class ShearFlow(Problem):
     """
 
     _parameter_names = ("vx0", "vy0", "y0", "alpha", "gamma", "g")
+    drag_law = QUADRATIC_SHEAR
     symbols = SYMBOLS
 
     def __init__(self, vx0, vy0, y0, alpha, gamma, g=1.0):

@@ -402,14 +402,14 @@ def test_work_queue_blocks_and_threads():
     the number of threads (each launch is computed by one lane, in order)."""
     from drag_series.kernels import quadratic as K
     rng = np.random.default_rng(7)
-    M = 2 * K.BLOCK + 37
+    M = 2 * K.SERIAL_LAUNCHES + 37
     p = ds.QuadraticDrag.from_launch(rng.uniform(0.5, 3.0, M), rng.uniform(10.0, 80.0, M))
     t = np.array([0.3, 0.9, 1.5])
     one = np.stack(p.trajectory(t, threads=1))
     two = np.stack(p.trajectory(t, threads=2))
     assert one.shape == (4, M, 3)
     np.testing.assert_array_equal(one, two)
-    for i in (0, 1, K.BLOCK, M - 1):
+    for i in (0, 1, K.BLOCK, K.SERIAL_LAUNCHES + 1, M - 1):
         np.testing.assert_array_equal(np.stack(p.launch(i).trajectory(t)), one[:, i])
 
 

@@ -182,8 +182,8 @@ def test_reference_flight_times_against_vacuum():
 def test_full_flight_angle():
     """Vacuum limit: R = v0/g, T_flight = 2 v0 sin(theta)/g, so theta_c = 30 deg;
     with drag theta_c decreases; at theta_c, R equals the flight time."""
-    assert C.full_flight_angle(0.01) == pytest.approx(30.0, abs=1e-2)  # O((v0/vt)^2)
-    a1, a10 = C.full_flight_angle(1.0), C.full_flight_angle(10.0)
+    assert ds.coverage.full_flight_angle(0.01) == pytest.approx(30.0, abs=1e-2)  # O((v0/vt)^2)
+    a1, a10 = ds.coverage.full_flight_angle(1.0), ds.coverage.full_flight_angle(10.0)
     assert 30.0 > a1 > a10 > 5.0
     p = ds.QuadraticDrag.from_launch(1.0, a1)
     assert C.radius(p) == pytest.approx(float(C.reference_flight_times(p)[1]), rel=1e-8)

@@ -12,8 +12,9 @@ from drag_series.kernels import quadratic_dd as dd
 from drag_series.quadratic import QuadraticDrag
 from drag_series.reference import solve
 
-#: measured worst error: 4e-31 of the component's largest value over the
-#: trajectory (relative: 6e-31; double-double's unit roundoff is 4.9e-32)
+#: measured worst error (orders 36 and 50, every launch here): 2.3e-31 of the
+#: component's largest value over the trajectory (pointwise relative: 3.5e-31;
+#: double-double's unit roundoff is 4.9e-32); the tolerance leaves a factor 10
 TOL = 3e-30
 T = np.array([0.25, 1.0, 2.0, 3.0])
 
@@ -129,6 +130,18 @@ def test_against_odefun(launch, order):
     _assert_close(hi, lo, _REFERENCE[launch], TOL)
 
 
+def test_near_vertical_against_odefun():
+    """``ux0 = 1e-9``: the branch points of the speed near the apex bound the
+    steps (the float kernel once stepped over them onto the wrong branch)."""
+    p = QuadraticDrag(1e-9, 1.0)
+    times = np.array([0.5, 1.0, 2.0])
+    ref = solve(p, times, method="mpmath", dps=40)
+    hi, lo, status = dd.run_dd(np.array([1e-9]), np.array([1.0]), 1.0, 1.0, (0.0, 0.0),
+                               T=times)
+    assert status.tolist() == [0]
+    _assert_close(hi, lo, [ref.mp[n] for n in ("x", "y", "vx", "vy")], TOL)
+
+
 def test_batch_and_sample_times():
     """Several launches at once give what each gives alone; samples at 0 and
     repeated step ends are the initial state and the state."""
@@ -138,6 +151,8 @@ def test_batch_and_sample_times():
     hi, lo, st = dd.run_dd((ux, np.zeros(3)), (uy, np.zeros(3)), 1.3, 2.0, (0.1, 0.2),
                            T=times)
     assert st.tolist() == [0, 0, 0]
+    *_, steps = dd.run_dd(ux, uy, 1.3, 2.0, (0.1, 0.2), T=times, return_steps=True)
+    assert steps.shape == (3,) and np.all(steps > 0)
     for i in range(3):
         h1, l1, _ = dd.run_dd(ux[i:i + 1], uy[i:i + 1], 1.3, 2.0, (0.1, 0.2), T=times)
         np.testing.assert_array_equal(h1[:, 0], hi[:, i])

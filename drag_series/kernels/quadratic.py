@@ -70,16 +70,26 @@ from __future__ import annotations
 import functools
 import math
 
-import numba
-import numpy as np
-from numba import njit, prange
+import os
 
-from . import KAPPA
+# OpenMP threads that wait passively between parallel regions instead of
+# spinning: on a machine doing other work, spinning threads steal its cores
+# (a user's own setting is kept; read when numba first starts its threads)
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+
+import numba  # noqa: E402
+import numpy as np  # noqa: E402
+from numba import njit, prange  # noqa: E402
+
+from . import KAPPA  # noqa: E402
 
 #: lanes of the work queue in one block (the width of the vectorised loops)
 LANES = 64
 #: launches per parallel block
 BLOCK = 256
+#: batches of at most this many launches run in the calling thread (starting the
+#: threads costs more than they gain)
+SERIAL_LAUNCHES = 4 * BLOCK
 #: safety factor on the series bound of the step
 SAFETY = 0.9
 #: the motion counts as vertical at its apex when the branch points of the speed
@@ -693,8 +703,8 @@ def run(mode: str, ux0, uy0, y0, alpha: float, g: float, fluid_velocity, rtol: f
     :data:`STATUS`, and NaN results.  ``record_steps = n > 0``: also return
     the end times of the first ``n`` steps of every launch, ``(M, n)``, NaN
     past the last step.  ``threads``: the number of threads
-    (default: numba's, one per core); batches of at most :data:`BLOCK`
-    launches run in the calling thread.
+    (default: numba's, one per core; at most that); ``threads=1`` and batches
+    of at most :data:`SERIAL_LAUNCHES` launches run in the calling thread.
     """
     BT, wts, K = node_matrix(order)
     c_quad = quadrature_factor(rtol, K)
@@ -714,13 +724,14 @@ def run(mode: str, ux0, uy0, y0, alpha: float, g: float, fluid_velocity, rtol: f
     record = np.full((M if record_steps else 0, record_steps), np.nan)
     args = (code, ux0, uy0, y0, T, float(t_max), float(alpha), float(g), Vx, Vy, float(rtol),
             int(order), BT, wts, K, c_quad, traj, res, status, record)
-    if M <= BLOCK:
+    threads = numba.config.NUMBA_NUM_THREADS if threads is None else threads
+    if threads == 1 or M <= SERIAL_LAUNCHES:
+        # one work queue in the calling thread: no thread start-up, no other
+        # thread spinning, safe to call from several threads at once (dask)
         _march_block(0, M, *args)
-    elif threads is None:
-        _march_parallel(*args)
     else:
         before = numba.get_num_threads()
-        numba.set_num_threads(threads)
+        numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
         try:
             _march_parallel(*args)
         finally:
