@@ -732,9 +732,13 @@ def run(mode: str, ux0, uy0, y0, alpha: float, g: float, fluid_velocity, rtol: f
     else:
         before = numba.get_num_threads()
         numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+        # blocks handed out one at a time (not split evenly in advance): a thread
+        # on a core that is busy with other work takes fewer of them
+        chunk = numba.set_parallel_chunksize(1)
         try:
             _march_parallel(*args)
         finally:
+            numba.set_parallel_chunksize(chunk)
             numba.set_num_threads(before)
     out = traj if code == _TRAJECTORY else res
     return (out, status, record) if record_steps else (out, status)
