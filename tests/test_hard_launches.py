@@ -12,6 +12,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 import drag_series as ds
+from conftest import ode
 
 
 def vertical_relative_motion(ux0, uy0, alpha, g, t):
@@ -175,32 +176,6 @@ def test_speeds_from_1e_4_to_1e4_terminal_velocities(speed, angle):
     assert err.max() < 1e-12
 
 
-def dop853_flight(p, height):
-    """Time, range, apex (t, y, x, speed), impact (speed, angle) by DOP853
-    event location on the original equations, from (0, height)."""
-    vx0, vy0 = float(p.ux0) + p.fluid_velocity[0], float(p.uy0) + p.fluid_velocity[1]
-
-    def land(t, s):
-        return s[1]
-    land.terminal, land.direction = True, -1
-
-    def apex(t, s):
-        return s[3]
-    apex.direction = -1
-    sol = solve_ivp(lambda t, s: p.equations_of_motion(t, s), (0.0, 100.0),
-                    [0.0, height, vx0, vy0], method="DOP853", rtol=1e-13, atol=1e-15,
-                    events=[land, apex])
-    L = sol.y_events[0][-1]
-    if vy0 > 0:
-        ta, A = sol.t_events[1][0], sol.y_events[1][0]
-    else:                                     # the convention: the apex at t = 0
-        ta, A = 0.0, [0.0, height, math.hypot(vx0, vy0)]
-    return dict(time=sol.t_events[0][-1], range=L[0], apex_time=ta,
-                apex_height=A[1], apex_x=A[0], apex_speed=abs(A[2]),
-                impact_speed=math.hypot(L[2], L[3]),
-                impact_angle=math.degrees(math.atan2(L[3], L[2])))
-
-
 @pytest.mark.parametrize("height", [0.0, 0.4, 5.0])
 @pytest.mark.parametrize("v0, angle, wind", [(1.2, 35.0, (0.0, 0.0)), (3.0, 70.0, (-0.4, 0.1)),
                                              (0.5, -20.0, (0.2, 0.0))])
@@ -211,7 +186,7 @@ def test_flight_from_a_height_against_dop853_events(height, v0, angle, wind):
     if height == 0.0 and angle < 0:
         return                                 # lands at once: see the conventions test
     f = p.flight(height=height)
-    ref = dop853_flight(p, height)
+    ref = ode(v0, angle, 1.1, g=0.9, height=height, wind=wind)   # DOP853 events
     for name, want in ref.items():
         got = getattr(f, name)
         assert abs(got - want) <= 1e-10 * max(1.0, abs(want)), name
