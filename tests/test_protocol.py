@@ -43,3 +43,13 @@ def test_subclasses_get_trajectory_and_flight_from_the_same_drivers():
     a = LabelledDrag.from_launch(1.3, 55.0).flight()
     b = EngineOnlyDrag.from_launch(1.3, 55.0).flight()
     assert abs(a.time - b.time) < 1e-12 and abs(a.range - b.range) < 1e-12
+
+
+def test_a_subclass_gets_the_radius_from_the_same_locators():
+    """The singularity layer recognises a problem by its drag_law, not its class:
+    the radius of a subclass from the first integral equals the one located on
+    the ORIGINAL equations in complex time (DOP853 along a complex path)."""
+    p = LabelledDrag.from_launch(1.0, 60.0)
+    R = ds.convergence.radius(p)
+    assert abs(R - ds.convergence.radius(p, method="original")) < 1e-8 * R
+    assert R == ds.convergence.radius(ds.QuadraticDrag.from_launch(1.0, 60.0))
