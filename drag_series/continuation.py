@@ -169,9 +169,9 @@ def state_coefficients(problem, values: dict, x0, y0, order: int):
 
     ``values`` are the problem's parameter values (float64 arrays of shape
     ``(M,)``) of the launch that starts at :math:`(x_0, y_0)`; the series are
-    those of the problem's ``_state_series`` hook.  Returns ``(Z, R)`` with
-    shapes ``(order+1, 4, M)`` and ``(order+1, 1, M)`` as
-    :func:`quadratic_state_coefficients`.
+    those of the problem's ``_state_series`` hook.  Returns ``(Z, R)``: ``Z``
+    of shape ``(order+1, 4, M)`` holds the coefficients of ``(x, y, vx, vy)``,
+    ``R`` of shape ``(order+1, 1, M)`` those of :math:`\phi = \dot\Phi`.
     """
     series = problem._state_series(values, x0, y0)
     m = np.shape(x0)[0]
