@@ -13,6 +13,7 @@ from scipy.optimize import brentq
 
 import drag_series as ds
 from conftest import ode
+from drag_series import continuation as C
 
 
 def vertical_relative_motion(ux0, uy0, alpha, g, t):
@@ -220,3 +221,15 @@ def test_power_linear_drag_near_vertical():
     with mpmath.workdps(30):
         got = [[float(v) for v in c] for c in q.trajectory(T, rtol=1e-25, dps=30)]
     assert relative_error(got, want).max() < 1e-14
+
+
+@pytest.mark.parametrize("speed, angle", [(0.5, 2.0), (0.3, 3.0), (1.0, 0.5), (0.1, 10.0)])
+def test_flight_within_its_first_step(speed, angle):
+    """Short, flat flights that land inside the first step (the root of the
+    landing then starts from the ground at the step's start) against DOP853
+    event location."""
+    p = ds.QuadraticDrag.from_launch(speed, angle)
+    f, ref = p.flight(), ode(speed, angle, 1.0, g=1.0)
+    assert C.step_times(p, 10.0)[1] > f.time
+    for name in ("time", "range", "impact_speed", "impact_angle", "apex_height"):
+        assert abs(getattr(f, name) - ref[name]) <= 1e-10 * abs(ref[name]), name

@@ -325,16 +325,20 @@ def _advance_lanes(W, h, BT, wts, K, G, T, beta, Vx, Vy, H, V, out):
 
 
 @njit(cache=True, error_model="numpy")
-def _root_polynomial(W, j, m, h, shift, tol):
+def _root_polynomial(W, j, m, h, shift, tol, start=-1.0):
     r"""The root in (0, h] of ``f = omega - shift * omega'`` of lane ``j`` (first
     ``m`` coefficients), given ``f(0) > 0 >= f(h)``: Newton's method safeguarded
-    by bisection, to the relative tolerance ``tol``."""
+    by bisection, to the relative tolerance ``tol``, from ``start`` (if in
+    (0, h)) or the secant."""
     lo, hi = 0.0, h
-    f0, d0 = _horner(W, j, m, 0.0)
-    fh, dh = _horner(W, j, m, h)
-    f0 -= shift * d0
-    fh -= shift * dh
-    tau = h * f0 / (f0 - fh) if f0 - fh > 0 else 0.5 * h
+    if 0.0 < start < h:
+        tau = start
+    else:
+        f0, d0 = _horner(W, j, m, 0.0)
+        fh, dh = _horner(W, j, m, h)
+        f0 -= shift * d0
+        fh -= shift * dh
+        tau = h * f0 / (f0 - fh) if f0 - fh > 0 else 0.5 * h
     for _ in range(100):
         f, df = _horner(W, j, m, tau)
         if shift != 0.0:
@@ -360,37 +364,56 @@ def _root_polynomial(W, j, m, h, shift, tol):
 
 
 @njit(cache=True, error_model="numpy")
-def _landing(W, j, h, y0, y1, dy0, dy1, BT, wts, K, G, T, beta, Vx, Vy, V):
-    r"""Scaled time (from the step's start) and ``dx, ux, uy`` where ``y = 0``
-    inside the step ``[0, h]`` with ``y(0) = y0 >= 0 >= y(h) = y1`` and slopes
-    ``dy0, dy1`` (``dy/dtau = T v_y``) at the ends: Newton's method on the
-    quadrature, safeguarded by bisection, from the root of the cubic Hermite
-    interpolant of the ends (error O(h^4): two or three Newton steps)."""
-    lo, hi = 0.0, h
-    if y1 == 0.0:
-        dx, dy, u1, u2 = _state_at(W, j, h, BT, wts, K, G, T, beta, Vx, Vy, V)
-        return h, dx, u1, u2
-    # the Hermite cubic in s = tau / h, its root by safeguarded Newton
-    c0, c1 = y0, dy0 * h
-    c2 = 3.0 * (y1 - y0) - (2.0 * dy0 + dy1) * h
-    c3 = 2.0 * (y0 - y1) + (dy0 + dy1) * h
-    s = y0 / (y0 - y1) if y0 > 0 else 0.5
-    slo, shi = 0.0, 1.0
+def _hermite_root(f0, f1, d0, d1):
+    """The root in (0, 1] of the cubic with values ``f0 >= 0 >= f1`` and slopes
+    ``d0, d1`` at 0 and 1 (Newton's method safeguarded by bisection, to 1e-12;
+    for ``f0 = 0`` the root other than 0)."""
+    c0, c1 = f0, d0
+    c2 = 3.0 * (f1 - f0) - 2.0 * d0 - d1
+    c3 = 2.0 * (f0 - f1) + d0 + d1
+    if f0 == 0.0:
+        # a launch from the ground: the other root, of c1 + c2 s + c3 s^2
+        if c3 == 0.0:
+            s = -c1 / c2 if c2 != 0.0 else 0.5
+        else:
+            disc = math.sqrt(max(c2 * c2 - 4.0 * c3 * c1, 0.0))
+            s = (-c2 - disc) / (2.0 * c3)
+            if not 0.0 < s <= 1.0:
+                s = (-c2 + disc) / (2.0 * c3)
+        return s if 0.0 < s <= 1.0 else 0.5
+    s = f0 / (f0 - f1)
+    lo, hi = 0.0, 1.0
     for _ in range(30):
         f = c0 + s * (c1 + s * (c2 + s * c3))
         df = c1 + s * (2.0 * c2 + s * 3.0 * c3)
         if f > 0:
-            slo = s
+            lo = s
         else:
-            shi = s
-        new = s - f / df if df != 0.0 else 0.5 * (slo + shi)
-        if not (slo < new < shi):
-            new = 0.5 * (slo + shi)
+            hi = s
+        new = s - f / df if df != 0.0 else 0.5 * (lo + hi)
+        if not (lo < new < hi):
+            new = 0.5 * (lo + hi)
         if abs(new - s) <= 1e-12:
-            s = new
-            break
+            return new
         s = new
-    tau = s * h
+    return s
+
+
+@njit(cache=True, error_model="numpy")
+def _landing(W, j, h, y0, y1, dy0, dy1, BT, wts, K, G, T, beta, Vx, Vy, alpha, V):
+    r"""Scaled time (from the step's start) and ``dx, ux, uy`` where ``y = 0``
+    inside the step ``[0, h]`` with ``y(0) = y0 >= 0 >= y(h) = y1`` and slopes
+    ``dy0, dy1`` (``dy/dtau = T v_y``) at the ends: Newton's method on the
+    quadrature, safeguarded by bisection, from the root of the cubic Hermite
+    interpolant of the ends (error O(h^4)).  A Newton step whose remaining error
+    (``|y''| step^2 / (2|y'|)``, quadratic convergence) is below an ulp of the
+    time is taken without a further evaluation, the state carried to it by its
+    Taylor polynomial (the accelerations of the equations of motion)."""
+    lo, hi = 0.0, h
+    if y1 == 0.0:
+        dx, dy, u1, u2 = _state_at(W, j, h, BT, wts, K, G, T, beta, Vx, Vy, V)
+        return h, dx, u1, u2
+    tau = h * _hermite_root(y0, y1, dy0 * h, dy1 * h)
     dx, dy, u1, u2 = 0.0, 0.0, 0.0, 0.0
     for _ in range(100):
         dx, dy, u1, u2 = _state_at(W, j, tau, BT, wts, K, G, T, beta, Vx, Vy, V)
@@ -405,11 +428,13 @@ def _landing(W, j, h, y0, y1, dy0, dy1, BT, wts, K, G, T, beta, Vx, Vy, V):
         new = tau - f / df if df != 0.0 else 0.5 * (lo + hi)
         if not (lo < new < hi):
             new = 0.5 * (lo + hi)
-        if abs(new - tau) <= 1e-15 * tau:
-            # converged: the last correction is below the velocity's accuracy times
-            # an ulp of the time; the state follows to first order
-            step = new - tau
-            return new, dx + T * step * (u1 + Vx), u1, u2
+        step = new - tau
+        speed = math.sqrt(u1 * u1 + u2 * u2)
+        ax, ay = -alpha * speed * u1, -G / T - alpha * speed * u2     # du/dt
+        if lo < new < hi and abs(T * T * ay) * step * step <= 2e-16 * abs(df) * new:
+            dt = T * step
+            return (new, dx + dt * (u1 + Vx) + 0.5 * dt * dt * ax, u1 + dt * ax,
+                    u2 + dt * ay)
         if hi - lo <= 4e-16 * hi:
             tau = new
             break
@@ -645,7 +670,13 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
                     # v_y = V_y - g omega / omega' has the sign of omega - (V_y/G) omega'
                     ta = hj
                     if vy_end < 0:
-                        ta = _root_polynomial(W, j, M2, hj, Vy / G[j], 4e-16)
+                        # start from the root of the cubic Hermite interpolant of v_y
+                        # (slopes: dv_y/dt = -g - alpha |u| u_y at the ends)
+                        s1 = math.sqrt(u1 * u1 + u2 * u2)
+                        a0 = tu * hj * (-g - alpha * speed[j] * uy[j])
+                        a1 = tu * hj * (-g - alpha * s1 * u2)
+                        ta = hj * _hermite_root(vy_start, vy_end, a0, a1)
+                        ta = _root_polynomial(W, j, M2, hj, Vy / G[j], 4e-16, ta)
                     ax, ay, a1, a2 = _state_at(W, j, ta, BT, wts, K, G[j], tu, beta[j],
                                                Vx, Vy, Vs)
                     res[2, i], res[3, i], res[4, i] = t[j] + ta * tu, y[j] + ay, x[j] + ax
@@ -655,7 +686,7 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
                 if airborne and ye <= 0:
                     tl, lx, l1, l2 = _landing(W, j, hj, y[j], ye, tu * vy_start,
                                               tu * vy_end, BT, wts, K, G[j], tu, beta[j],
-                                              Vx, Vy, Vs)
+                                              Vx, Vy, alpha, Vs)
                     res[0, i], res[1, i] = t[j] + tl * tu, x[j] + lx
                     res[6, i], res[7, i] = l1 + Vx, l2 + Vy
                     done = True
