@@ -73,6 +73,7 @@ import numpy as np
 
 from . import _validate as check
 from . import taylor
+from .kernels import KAPPA
 
 __all__ = [
     "trajectory",
@@ -256,7 +257,7 @@ class _Launches:
 
     def __init__(self, problem):
         self.problem = problem
-        M = int(np.prod(problem.batch_shape, dtype=int)) if problem.batch_shape else 1
+        M = _batch_size(problem)
         self.M = M
         self.values = {k: np.broadcast_to(np.asarray(v, dtype=float), (M,)).copy()
                        for k, v in problem._values().items()}
@@ -282,20 +283,20 @@ class _ApexBranch:
     (arrays of lanes) or mpmath (one launch)."""
 
     def __init__(self, problem, state, lib):
-        self.active = bool(problem.translation_invariant) and hasattr(problem, "fluid_velocity")
+        # a uniform fluid (a problem that does not depend on the position)
+        self.active = bool(problem.translation_invariant)
         if not self.active:
             return
         self.V = problem.fluid_velocity
         ux, uy = state[2] - self.V[0], state[3] - self.V[1]
-        self.g = problem._values()["g"]
         self.lib = lib
         if lib is np:
-            self.g = float(self.g)
+            self.g = float(problem.g)
             down = uy <= 0
             self.t_apex = np.where(down, uy / self.g, np.nan)   # behind: gravity alone
             self.delta = np.where(down, np.abs(ux) / self.g, 0.0)
         else:
-            self.g = mpmath.mpf(float(self.g))
+            self.g = mpmath.mpf(float(problem.g))
             self.t_apex = uy / self.g if uy <= 0 else None
             self.delta = abs(ux) / self.g
 
@@ -304,7 +305,6 @@ class _ApexBranch:
         (``Z``: the step's coefficients of x, y, vx, vy)."""
         if not self.active:
             return h
-        from .kernels import KAPPA
         Vx, Vy = self.V
         if self.lib is np:
             reach = h / KAPPA
@@ -431,10 +431,8 @@ def _trajectory_float(problem, T, rtol, order, threads=None):
 # ---------------------------------------------------------------------------
 def _kernel_launches(problem, height=0.0):
     """The problem's compiled-stepper data (see :meth:`Problem.kernel_parameters`)
-    as the contiguous arrays the kernel takes, or None."""
+    and the contiguous arrays the kernel takes."""
     spec = problem.kernel_parameters()
-    if spec is None:
-        return None
     M = _batch_size(problem)
     ux0 = np.ascontiguousarray(np.broadcast_to(np.asarray(spec["ux0"], dtype=float), (M,)))
     uy0 = np.ascontiguousarray(np.broadcast_to(np.asarray(spec["uy0"], dtype=float), (M,)))
@@ -700,7 +698,7 @@ def _mp_march(problem, values, state, t_end, order, rtol, on_step):
 
 
 def _trajectory_mp(problem, T, rtol, order, dps):
-    M = int(np.prod(problem.batch_shape, dtype=int)) if problem.batch_shape else 1
+    M = _batch_size(problem)
     K = T.size
     out = np.empty((4, M, K), dtype=object)
     with mpmath.workdps(dps):

@@ -590,31 +590,25 @@ def _march_block(lo, hi, mode, ux0, uy0, y0, T, t_max, alpha, g, Vx, Vy, rtol, N
                 reach = hj / KAPPA
                 f, df = _horner(W, j, M2, reach)
                 if f <= 0.0:
-                    # omega is concave and decreasing: Newton's method from the
-                    # right of the root (gravity alone: u_y / g) converges
-                    # monotonically
-                    ta = min(W[0, j] / -W[1, j], reach)
-                    tol = 1e-3
-                    for _ in range(100):
-                        f, df = _horner(W, j, M2, ta)
-                        step = f / df
-                        ta -= step
-                        if abs(step) <= tol * ta:
-                            f, df = _horner(W, j, M2, ta)
-                            d = abs(beta[j] / df) * tu
-                            if tol > 4e-16 and d <= VERTICAL * ta * tu and ta <= hj:
-                                tol = 4e-16       # the step ends there: full precision
-                                continue
-                            break
-                    t_apex[j] = t[j] + ta * tu
-                    delta[j] = abs(beta[j] / df) * tu
+                    # the apex to 1e-3 (an estimate of a distance), from the apex
+                    # of gravity alone, u_y / g, to the right of it (omega is concave)
+                    ta = _root_polynomial(W, j, M2, reach, 0.0, 1e-3,
+                                          min(W[0, j] / -W[1, j], reach))
+                    f, df = _horner(W, j, M2, ta)
+                    d = abs(beta[j] / df) * tu
                     # branch points within VERTICAL times the time to the apex of
                     # the real axis: the motion is vertical to rounding there (the
                     # kink of sigma = |omega| errs by (delta / t)^2), and the step
-                    # ends at the apex
-                    if delta[j] <= VERTICAL * ta * tu and ta <= hj:
-                        hj = ta
-                        cut[j] = True
+                    # ends at the apex, found to full precision
+                    if d <= VERTICAL * ta * tu and ta <= hj:
+                        ta = _root_polynomial(W, j, M2, reach, 0.0, 4e-16, ta)
+                        f, df = _horner(W, j, M2, ta)
+                        d = abs(beta[j] / df) * tu
+                        if ta <= hj:
+                            hj = ta
+                            cut[j] = True
+                    t_apex[j] = t[j] + ta * tu
+                    delta[j] = d
             if (beta[j] != 0.0 and not vertical[j] and not cut[j]
                     and not math.isnan(t_apex[j])):
                 hj = min(hj, KAPPA * math.hypot(t_apex[j] - t[j], delta[j]) / tu)

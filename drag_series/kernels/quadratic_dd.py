@@ -53,9 +53,8 @@ from numba.core import cgutils, types
 from numba.extending import intrinsic
 
 from . import KAPPA
+from .quadratic import SAFETY, quadrature_factor  # the same bounds as in float64
 
-#: safety factor on the series bound of the step
-SAFETY = 0.9
 #: vertical to rounding when the branch points lie within VERTICAL times the
 #: time to the apex of the real axis (the error of the kink is VERTICAL**2)
 VERTICAL = 1e-16
@@ -286,12 +285,6 @@ def node_matrix_dd(order: int):
         w = np.empty((K, 2))
         w[:, 0], w[:, 1] = _split_array(ws)
     return np.ascontiguousarray(BT), np.ascontiguousarray(w), K
-
-
-def quadrature_factor(rtol: float, K: int) -> float:
-    r""":math:`c_K` with :math:`\rho^{-2K} = \varepsilon/100` (as in the float kernel)."""
-    rho = (rtol / 100.0) ** (-1.0 / (2 * K))
-    return 2.0 / ((rho + 1.0 / rho) / 2.0 - 1.0)
 
 
 # ---------------------------------------------------------------------------
